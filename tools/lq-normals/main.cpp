@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
                "Writes OUT (.normals.ply: the input mesh unchanged plus per-face filtered normals) and its "
                "sidecar OUT with .json."};
   std::string input, output, sizing, method = "gaussian";
-  double s = 0, relative = 0, sigma = -1, radius_factor = 2.0;
+  double s = 0, relative = 0, sigma = -1, radius_factor = 2.0, cluster_radius = 1.0;
   int threads = 0, diffusion_steps = 1;
   long target_quads = 0;
   bool ascii = false, keep_orientation = false, merge = false, repair = false;
@@ -37,6 +37,11 @@ int main(int argc, char** argv) {
                  "a line, or a PLY property lq_sizing/sizing/quality/value; σ(f) = S(f)/2 (overrides -s)");
   app.add_option("--method", method, "gaussian (geodesic Gaussian, the paper's) or diffusion (implicit heat flow, faster)")
       ->check(CLI::IsMember({"gaussian", "diffusion"}));
+  app.add_option("--cluster-radius", cluster_radius,
+                 "Gaussian only: faces within this fraction of r of each other share one geodesic chart "
+                 "(default 1, about 4x faster on large balls; same result on developable surfaces, mean "
+                 "angle 0.01-0.05° from 0) or 0 = one exact geodesic ball per face; in [0, 2]")
+      ->check(CLI::Range(0.0, 2.0));
   app.add_option("--diffusion-steps", diffusion_steps, "Backward-Euler steps of the diffusion method (default 1)");
   app.add_option("--threads", threads, "Worker threads (default 0 = all cores); the output is identical for any value");
   app.add_flag("--ascii", ascii, "Write ASCII PLY (for debugging) instead of binary little-endian");
@@ -73,6 +78,7 @@ int main(int argc, char** argv) {
     options.radius_factor = radius_factor;
     options.threads = threads;
     options.diffusion_steps = diffusion_steps;
+    options.cluster_radius = cluster_radius;
     options.method = method == "diffusion" ? NormalFilterOptions::Method::Diffusion : NormalFilterOptions::Method::Gaussian;
     options.sigma = sigma >= 0 ? sigma : s / 2;
     Eigen::VectorXd S;
@@ -91,6 +97,7 @@ int main(int argc, char** argv) {
                              {"sigma", options.sigma},
                              {"radius", options.radius_factor * options.sigma},
                              {"radius_factor", radius_factor},
+                             {"cluster_radius", cluster_radius},
                              {"method", method},
                              {"diffusion_steps", diffusion_steps},
                              {"threads", threads},
@@ -119,6 +126,8 @@ int main(int argc, char** argv) {
                      {"mean_angle_deg", r.mean_angle_deg},
                      {"max_angle_deg", r.max_angle_deg},
                      {"mean_ball_faces", r.mean_ball_faces},
+                     {"mean_cluster_faces", r.mean_cluster_faces},
+                     {"exact_ball_faces", r.exact_ball_faces},
                      {"degenerate_faces", r.degenerate_faces},
                      {"fallback_faces", r.fallback_faces},
                      {"threads_used", r.threads},

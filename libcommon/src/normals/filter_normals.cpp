@@ -1,7 +1,6 @@
 #include "lq/normals/filter_normals.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -12,14 +11,12 @@
 #include <Eigen/Geometry>
 
 #include "diffuse_normals.h"
+#include "gaussian_sums.h"
 #include "lq/mesh/face_geometry.h"
-#include "lq/normals/geodesic_ball.h"
 #include "lq/util/errors.h"
 
 namespace lq {
 namespace {
-
-constexpr char kPhase[] = "filtering normals";
 
 void validate(const TriMesh& mesh, const NormalFilterOptions& o) {
   if (mesh.n_faces() == 0) throw InputError("filter_normals: the mesh has no faces");
@@ -37,6 +34,9 @@ void validate(const TriMesh& mesh, const NormalFilterOptions& o) {
         throw InputError("filter_normals: face_sigma of face " + std::to_string(f) +
                          " must be finite and >= 0, got " + std::to_string(o.face_sigma[f]));
   }
+  if (!(o.cluster_radius >= 0) || !(o.cluster_radius <= 2))
+    throw InputError("filter_normals: cluster_radius must be in [0, 2], got " +
+                     std::to_string(o.cluster_radius));
   if (o.diffusion_steps < 1)
     throw InputError("filter_normals: diffusion_steps must be >= 1, got " +
                      std::to_string(o.diffusion_steps));
@@ -79,111 +79,6 @@ void fill_fallbacks(const TriMesh& mesh, const Eigen::MatrixX3d& N, const Eigen:
   }
 }
 
-// The explicit geodesic Gaussian; rows of faces with σ = 0 keep N. Returns unnormalized sums.
-Eigen::MatrixX3d gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
-                               const Eigen::VectorXd& sigma, double radius_factor, int threads,
-                               const Progress& progress, double& mean_ball_faces) {
-  const int nf = static_cast<int>(mesh.n_faces());
-  const GeodesicBallMesh gm(mesh);
-  std::vector<double> out(3 * static_cast<size_t>(nf), 0.0);
-  std::vector<int> ball_size(nf, 0);
-  // Sources are processed, and N is read, in the ball mesh's cache-friendly order; each output row
-  // still depends on its own face only, so the schedule cannot change the result.
-  const std::vector<int>& order = gm.face_order();
-  std::vector<double> n3(3 * static_cast<size_t>(nf));
-  for (int i = 0; i < nf; ++i)
-    for (int k = 0; k < 3; ++k) n3[3 * i + k] = N(order[i], k);
-
-  constexpr int kChunk = 128;
-  const int n_chunks = (nf + kChunk - 1) / kChunk;
-  std::atomic<int> next_chunk{0};
-  std::atomic<int> faces_done{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr worker_error;
-  std::atomic<bool> has_error{false};
-
-  auto run_chunk = [&](GeodesicBall& ball, int chunk) {
-    const int begin = chunk * kChunk, end = std::min(nf, begin + kChunk);
-    for (int i = begin; i < end; ++i) {
-      const int f = order[i];
-      const double s = sigma[f];
-      if (s == 0) {
-        for (int k = 0; k < 3; ++k) out[3 * f + k] = n3[3 * i + k];
-        continue;
-      }
-      const std::vector<BallFace>& b = ball.compute(f, radius_factor * s);
-      const double inv = -0.5 / (s * s);
-      double x = 0, y = 0, z = 0;
-      for (const BallFace& e : b) {
-        const double wgt = std::exp(e.distance * e.distance * inv) * e.area;
-        const double* n = &n3[3 * static_cast<size_t>(e.local)];
-        x += wgt * n[0];
-        y += wgt * n[1];
-        z += wgt * n[2];
-      }
-      out[3 * f] = x;
-      out[3 * f + 1] = y;
-      out[3 * f + 2] = z;
-      ball_size[f] = static_cast<int>(b.size());
-    }
-    faces_done.fetch_add(end - begin, std::memory_order_relaxed);
-  };
-  auto worker = [&]() {
-    try {
-      GeodesicBall ball(gm);
-      while (!stop.load(std::memory_order_relaxed)) {
-        const int chunk = next_chunk.fetch_add(1);
-        if (chunk >= n_chunks) break;
-        run_chunk(ball, chunk);
-      }
-    } catch (...) {
-      bool expected = false;
-      if (has_error.compare_exchange_strong(expected, true)) worker_error = std::current_exception();
-      stop = true;
-    }
-  };
-
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  // The calling thread works too and is the only one that calls `progress`.
-  try {
-    GeodesicBall ball(gm);
-    report(progress, 0.0, kPhase);
-    int reported = 0;
-    const int step = std::max(1, nf / 100);
-    while (!stop.load(std::memory_order_relaxed)) {
-      const int chunk = next_chunk.fetch_add(1);
-      if (chunk >= n_chunks) break;
-      run_chunk(ball, chunk);
-      const int done = faces_done.load(std::memory_order_relaxed);
-      if (done - reported >= step) {
-        reported = done;
-        report(progress, static_cast<double>(done) / nf, kPhase);
-      }
-    }
-  } catch (...) {
-    stop = true;
-    for (auto& t : pool) t.join();
-    throw;
-  }
-  for (auto& t : pool) t.join();
-  if (worker_error) std::rethrow_exception(worker_error);
-  report(progress, 1.0, kPhase);
-
-  long long total = 0;
-  int counted = 0;
-  for (int f = 0; f < nf; ++f)
-    if (sigma[f] > 0) {
-      total += ball_size[f];
-      ++counted;
-    }
-  mean_ball_faces = counted ? static_cast<double>(total) / counted : 0.0;
-  Eigen::MatrixX3d S(nf, 3);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) S(f, k) = out[3 * f + k];
-  return S;
-}
-
 }  // namespace
 
 NormalFilterResult filter_normals(const TriMesh& mesh, const NormalFilterOptions& options,
@@ -206,8 +101,15 @@ NormalFilterResult filter_normals(const TriMesh& mesh, const NormalFilterOptions
   if (!any_filter) {
     S = N;
   } else if (options.method == NormalFilterOptions::Method::Gaussian) {
-    S = gaussian_sums(mesh, N, sigma, options.radius_factor, threads, progress,
-                      res.mean_ball_faces);
+    const detail::GaussianSums g =
+        options.cluster_radius > 0
+            ? detail::clustered_gaussian_sums(mesh, N, sigma, options.radius_factor,
+                                              options.cluster_radius, threads, progress)
+            : detail::exact_gaussian_sums(mesh, N, sigma, options.radius_factor, threads, progress);
+    S = g.sums;
+    res.mean_ball_faces = g.mean_ball_faces;
+    res.mean_cluster_faces = g.mean_cluster_faces;
+    res.exact_ball_faces = static_cast<int>(g.exact_faces);
     res.threads = threads;
   } else {
     S = detail::diffuse_face_field(mesh, N, A, sigma, options.diffusion_steps,

@@ -1,79 +1,30 @@
 #include "lq/normals/geodesic_ball.h"
 
+#include "disk_clip.h"
+#include "front_propagation.h"
 #include "morton_order.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <numeric>
 #include <string>
 
 #include <Eigen/Geometry>
 
 #include "lq/util/errors.h"
+#include "lq/util/parallel_tasks.h"
 
 namespace lq {
 
-// Flat arrays in a cache-friendly local numbering (faces sorted along a Morton curve of their
-// barycenters, vertices in order of first use), so that a ball touches few cache lines and the
-// inner loop never touches OpenMesh.
-namespace {
-struct FaceHot {  // what the propagation reads
-  int v[3];       // local vertex of corner k
-  int degenerate; // no usable planar unfolding: propagate through edges only
-  double elen[3]; // |corner k -> corner k+1|
-  // Triangle update of corner k from its opposite edge, in the frame with corner k+1 at the
-  // origin and corner k+2 on the +x axis: corner k sits at (ak, hk), hk > 0.
-  double ak[3], hk[3];
-  double inv2L[3];  // 1 / (2 |edge opposite corner k|)
-};
-struct FaceCold {  // what the face quantities read
-  int nb[3];       // local face across edge k = (corner k, corner k+1), -1 at the boundary
-  double cd[3];    // |corner k - barycenter|
-  double p[6];     // corners in the face plane: corner 0 at the origin, corner 1 on +x
-  double area;
-};
-}  // namespace
-
-struct GeodesicBallMesh::Data {
-  int nf = 0;
-  int nv = 0;
-  std::vector<FaceHot> hot;
-  std::vector<FaceCold> cold;
-  std::vector<int> face_orig, face_local;  // local <-> original face index
-  std::vector<int> vert_orig, vert_local;  // local <-> original vertex index
-  std::vector<int> vf_start;               // CSR vertex -> 4 * face + corner (local)
-  std::vector<int> vf;
-  double max_edge = 0;
-};
-
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-inline double sq(double x) { return x * x; }
-inline double cross2(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
-
-// Signed area of disk(0, r) ∩ triangle(0, A, B).
-double sector_segment_area(double ax, double ay, double bx, double by, double r) {
-  auto sector = [r](double px, double py, double qx, double qy) {
-    return 0.5 * r * r * std::atan2(cross2(px, py, qx, qy), px * qx + py * qy);
-  };
-  const double dx = bx - ax, dy = by - ay;
-  const double a = dx * dx + dy * dy;
-  if (a <= 0) return 0;
-  const double b = ax * dx + ay * dy;
-  const double c = ax * ax + ay * ay - r * r;
-  const double disc = b * b - a * c;
-  if (disc <= 0) return sector(ax, ay, bx, by);
-  const double sq = std::sqrt(disc);
-  const double t1 = (-b - sq) / a, t2 = (-b + sq) / a;
-  if (t2 <= 0 || t1 >= 1) return sector(ax, ay, bx, by);
-  const double s1 = std::max(t1, 0.0), s2 = std::min(t2, 1.0);
-  const double px = ax + s1 * dx, py = ay + s1 * dy;
-  const double qx = ax + s2 * dx, qy = ay + s2 * dy;
-  return sector(ax, ay, px, py) + 0.5 * cross2(px, py, qx, qy) + sector(qx, qy, bx, by);
-}
+using front::cross2;
+using front::FaceCold;
+using front::FaceHot;
+using front::kInf;
+using front::sq;
 
 // Area of the part of a triangle where the linear interpolant of (phi0, phi1, phi2) is negative.
 double linear_clip_area(const double* p, const double phi[3]) {
@@ -103,35 +54,142 @@ double linear_clip_area(const double* p, const double phi[3]) {
 
 }  // namespace
 
+using detail::rim_clip_area;
+using detail::theta_minus_sin;
+
 double triangle_disk_area(const double a[2], const double b[2], const double c[2],
                           const double center[2], double radius) {
   if (!(radius > 0)) return 0;
-  const double ax = a[0] - center[0], ay = a[1] - center[1];
-  const double bx = b[0] - center[0], by = b[1] - center[1];
-  const double cx = c[0] - center[0], cy = c[1] - center[1];
-  const double s = sector_segment_area(ax, ay, bx, by, radius) +
-                   sector_segment_area(bx, by, cx, cy, radius) +
-                   sector_segment_area(cx, cy, ax, ay, radius);
-  return std::abs(s);
+  double P[3][2] = {{a[0] - center[0], a[1] - center[1]},
+                    {b[0] - center[0], b[1] - center[1]},
+                    {c[0] - center[0], c[1] - center[1]}};
+  const double signed2 = cross2(P[1][0] - P[0][0], P[1][1] - P[0][1], P[2][0] - P[0][0],
+                                P[2][1] - P[0][1]);
+  if (signed2 < 0) std::swap(P[1], P[2]);  // counter-clockwise from here on
+  const double r2 = radius * radius;
+  bool in[3];
+  double d2[3];
+  for (int k = 0; k < 3; ++k) {
+    d2[k] = sq(P[k][0]) + sq(P[k][1]);
+    in[k] = d2[k] <= r2;
+  }
+  const int n_in = in[0] + in[1] + in[2];
+  if (n_in == 3) return 0.5 * std::abs(signed2);
+  if (n_in > 0) {
+    double area;
+    if (rim_clip_area(P, d2, n_in, r2, area)) return std::min(area, 0.5 * std::abs(signed2));
+  }
+  // Walk the boundary of triangle ∩ disk: corners inside and the crossings of the edges with the
+  // circle, in order. The region is the polygon through them plus one circular segment for every
+  // arc from an exit crossing to the next entry crossing.
+  double poly[9][2];
+  int n = 0;
+  double exit_pt[2] = {0, 0}, first_entry[2] = {0, 0};
+  bool pending_exit = false, have_first_entry = false, any_cross = false;
+  double segments = 0;
+  auto enter = [&](double x, double y) {
+    if (pending_exit) {
+      segments += theta_minus_sin(exit_pt[0], exit_pt[1], x, y, r2);
+      pending_exit = false;
+    } else if (!have_first_entry) {
+      first_entry[0] = x;
+      first_entry[1] = y;
+      have_first_entry = true;
+    }
+  };
+  auto add = [&](double x, double y) {
+    poly[n][0] = x;
+    poly[n][1] = y;
+    ++n;
+    any_cross = true;
+  };
+  for (int k = 0; k < 3; ++k) {
+    const int l = k == 2 ? 0 : k + 1;
+    const double* p = P[k];
+    const double* q = P[l];
+    if (in[k]) {
+      poly[n][0] = p[0];
+      poly[n][1] = p[1];
+      ++n;
+      if (in[l]) continue;  // the whole edge is inside
+    }
+    // |p + t (q - p)|² = r²: A t² + 2 B t + C = 0.
+    const double dx = q[0] - p[0], dy = q[1] - p[1];
+    const double A = dx * dx + dy * dy;
+    if (!(A > 0)) continue;
+    const double B = p[0] * dx + p[1] * dy;
+    const double C = d2[k] - r2;
+    if (in[k] != in[l]) {  // one crossing: an exit if p is inside, else an entry
+      const double root = std::sqrt(std::max(0.0, B * B - A * C));
+      const double t = in[k] ? (-B + root) / A : (-B - root) / A;
+      const double x = p[0] + t * dx, y = p[1] + t * dy;
+      add(x, y);
+      if (in[k]) {
+        exit_pt[0] = x;
+        exit_pt[1] = y;
+        pending_exit = true;
+      } else {
+        enter(x, y);
+      }
+      continue;
+    }
+    // Both ends outside: two crossings when the nearest point of the edge is inside the disk.
+    if (!(B < 0 && B > -A)) continue;
+    const double disc = B * B - A * C;
+    if (disc <= 0) continue;
+    const double root = std::sqrt(disc);
+    const double t1 = (-B - root) / A, t2 = (-B + root) / A;
+    const double x1 = p[0] + t1 * dx, y1 = p[1] + t1 * dy;
+    add(x1, y1);
+    enter(x1, y1);
+    const double x2 = p[0] + t2 * dx, y2 = p[1] + t2 * dy;
+    add(x2, y2);
+    exit_pt[0] = x2;
+    exit_pt[1] = y2;
+    pending_exit = true;
+  }
+  if (!any_cross) {
+    if (in[0] || in[1] || in[2]) return 0.5 * std::abs(signed2);  // touching only: all inside
+    // No corner inside and no crossing: the disk is inside the triangle or outside it.
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) {
+      const double* p = P[k];
+      const double* q = P[(k + 1) % 3];
+      if (cross2(q[0] - p[0], q[1] - p[1], -p[0], -p[1]) < 0) inside = false;
+    }
+    return inside ? M_PI * r2 : 0.0;
+  }
+  if (pending_exit && have_first_entry)  // the arc that wraps around the start of the walk
+    segments += theta_minus_sin(exit_pt[0], exit_pt[1], first_entry[0], first_entry[1], r2);
+  double area2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const int l = (k + 1) % n;
+    area2 += cross2(poly[k][0], poly[k][1], poly[l][0], poly[l][1]);
+  }
+  return std::min(0.5 * area2 + 0.5 * r2 * segments, 0.5 * std::abs(signed2));
 }
-
-
-namespace {
 
 using Data = GeodesicBallMesh::Data;
 
-
-}  // namespace
-
-GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh) : data_(std::make_unique<Data>()) {
+GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh, int threads)
+    : data_(std::make_unique<Data>()) {
   Data& d = *data_;
   d.nf = static_cast<int>(mesh.n_faces());
   d.nv = static_cast<int>(mesh.n_vertices());
+  threads = std::max(1, threads);
+  constexpr int kBlock = 1 << 14;
+  const int n_blocks = (d.nf + kBlock - 1) / kBlock;
+  // Every face on its own: blocks of faces in parallel, the same result for any thread count.
+  auto for_faces = [&](const std::function<void(int)>& body) {
+    parallel_tasks(n_blocks, threads, [&](int, int b) {
+      for (int f = b * kBlock; f < std::min(d.nf, (b + 1) * kBlock); ++f) body(f);
+    }, {}, {}, "");
+  };
   // Original connectivity and barycenters.
   std::vector<int> fv(3 * static_cast<size_t>(d.nf)), ff(3 * static_cast<size_t>(d.nf), -1);
   std::vector<Eigen::Vector3d> bary(d.nf);
-  for (auto f : mesh.faces()) {
-    const int fi = f.idx();
+  for_faces([&](int fi) {
+    const FaceHandle f(fi);
     int k = 0;
     // Corner k is the source of halfedge k; edge k = (corner k, corner k+1) is that halfedge.
     for (auto h : mesh.fh_range(f)) {
@@ -145,7 +203,7 @@ GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh) : data_(std::make_unique
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int j = 0; j < 3; ++j) c += to_eigen(mesh.point(VertexHandle(fv[3 * fi + j])));
     bary[fi] = c / 3.0;
-  }
+  });
   // Local order: Morton code of the barycenter (ties by original index: deterministic).
   d.face_orig = morton_order(bary);
   d.face_local.resize(d.nf);
@@ -169,8 +227,8 @@ GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh) : data_(std::make_unique
 
   d.hot.resize(d.nf);
   d.cold.resize(d.nf);
-  std::vector<int> count(d.nv + 1, 0);
-  for (int i = 0; i < d.nf; ++i) {
+  std::vector<double> longest(d.nf, 0.0);
+  for_faces([&](int i) {
     const int fo = d.face_orig[i];
     FaceHot& H = d.hot[i];
     FaceCold& C = d.cold[i];
@@ -180,7 +238,6 @@ GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh) : data_(std::make_unique
       const int nb = ff[3 * fo + k];
       C.nb[k] = nb < 0 ? -1 : d.face_local[nb];
       P[k] = to_eigen(mesh.point(VertexHandle(fv[3 * fo + k])));
-      ++count[H.v[k] + 1];
     }
     double lmax = 0;
     for (int k = 0; k < 3; ++k) {
@@ -188,7 +245,7 @@ GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh) : data_(std::make_unique
       C.cd[k] = (P[k] - bary[fo]).norm();
       lmax = std::max(lmax, H.elen[k]);
     }
-    d.max_edge = std::max(d.max_edge, lmax);
+    longest[i] = lmax;
     const Eigen::Vector3d e1 = P[1] - P[0], e2 = P[2] - P[0];
     const Eigen::Vector3d n = e1.cross(e2);
     const double nn = n.norm();
@@ -199,7 +256,7 @@ GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh) : data_(std::make_unique
     std::fill(H.inv2L, H.inv2L + 3, 0.0);
     // A face too thin for a stable unfolding propagates through its edges only.
     H.degenerate = !(nn > 1e-12 * lmax * lmax) || !(H.elen[0] > 0);
-    if (H.degenerate) continue;
+    if (H.degenerate) return;
     const Eigen::Vector3d ex = e1 / H.elen[0];
     const Eigen::Vector3d ey = (n / nn).cross(ex);
     C.p[2] = H.elen[0];
@@ -214,7 +271,11 @@ GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh) : data_(std::make_unique
       H.hk[k] = std::abs(cross2(ux, uy, qx, qy));
       H.inv2L[k] = 0.5 / L;
     }
-  }
+  });
+  for (int i = 0; i < d.nf; ++i) d.max_edge = std::max(d.max_edge, longest[i]);
+  std::vector<int> count(d.nv + 1, 0);
+  for (int i = 0; i < d.nf; ++i)
+    for (int k = 0; k < 3; ++k) ++count[d.hot[i].v[k] + 1];
   d.vf_start.assign(d.nv + 1, 0);
   for (int v = 0; v < d.nv; ++v) d.vf_start[v + 1] = d.vf_start[v] + count[v + 1];
   d.vf.resize(d.vf_start[d.nv]);
@@ -230,49 +291,12 @@ double GeodesicBallMesh::face_area(int f) const { return data_->cold[data_->face
 double GeodesicBallMesh::max_edge_length() const { return data_->max_edge; }
 const std::vector<int>& GeodesicBallMesh::face_order() const { return data_->face_orig; }
 
-namespace {
-
-struct VertexState {
-  double dist = kInf;
-  unsigned char state = 0;  // 0 unreached, 1 tentative, 2 accepted
-  unsigned char near = 0;   // adjacent to a vertex within the radius
-};
-
-}  // namespace
-
-struct GeodesicBall::Work {
-  std::vector<VertexState> vs;
-  std::vector<int> reached;   // local vertices with finite dist (for reset)
-  std::vector<int> accepted;  // local vertices within r, in first acceptance order
+struct GeodesicBall::Work : front::Workspace {
   std::vector<int> accepted_orig;
-  std::vector<unsigned> face_stamp;
-  unsigned stamp = 0;
-  std::vector<int> faces;  // local faces incident to accepted vertices
-  std::vector<std::pair<double, int>> heap;
   std::vector<BallFace> out;
 };
 
 namespace {
-
-// Fast-marching triangle update of corner k of face H from the distances di, dj of corners k+1,
-// k+2 (Kimmel-Sethian, in virtual-source form). +inf when the straight ray from the virtual
-// source to corner k misses the opposite edge or the distances are inconsistent.
-inline double triangle_update(const FaceHot& H, int k, double di, double dj) {
-  const double L = H.elen[(k + 1) % 3];
-  const double a = (di * di - dj * dj + L * L) * H.inv2L[k];
-  double h2 = di * di - a * a;
-  if (h2 < 0) {
-    if (h2 < -1e-9 * L * L) return kInf;
-    h2 = 0;
-  }
-  const double h = std::sqrt(h2);  // virtual source at (a, -h)
-  const double ak = H.ak[k], hk = H.hk[k];
-  // The ray (a,-h) -> (ak,hk) crosses y = 0 at x = (a hk + ak h) / (h + hk), which must lie on
-  // the edge [0, L].
-  const double num = a * hk + ak * h, den = h + hk, tol = 1e-12 * L * den;
-  if (num < -tol || num > L * den + tol) return kInf;
-  return std::sqrt(sq(ak - a) + sq(hk + h));
-}
 
 // Virtual source of face f seen through its edge (corner ci, corner cj) with distances di, dj:
 // the point at distance di from p_ci and dj from p_cj on the side of the edge away from the third
@@ -379,9 +403,7 @@ void face_quantities(const FaceHot& H, const FaceCold& C, const double dc[3], do
 
 GeodesicBall::GeodesicBall(const GeodesicBallMesh& mesh)
     : mesh_(&mesh), work_(std::make_unique<Work>()) {
-  const Data& d = mesh.data();
-  work_->vs.assign(d.nv, VertexState());
-  work_->face_stamp.assign(d.nf, 0);
+  work_->init(mesh.data(), false);
 }
 GeodesicBall::~GeodesicBall() = default;
 GeodesicBall::GeodesicBall(GeodesicBall&&) noexcept = default;
@@ -399,102 +421,16 @@ const std::vector<BallFace>& GeodesicBall::compute(int source_face, double r) {
   if (!(r >= 0) || !std::isfinite(r))
     throw InputError("geodesic ball: radius must be finite and >= 0, got " + std::to_string(r));
   const int source = d.face_local[source_face];
-
-  for (int v : w.reached) w.vs[v] = VertexState();
-  w.reached.clear();
-  w.accepted.clear();
+  front::propagate<false>(d, w, source, r);
   w.accepted_orig.clear();
-  w.faces.clear();
-  w.heap.clear();
-  w.out.clear();
-  if (++w.stamp == 0) {  // wrapped: clear the stamps once every 2^32 calls
-    std::fill(w.face_stamp.begin(), w.face_stamp.end(), 0u);
-    w.stamp = 1;
-  }
-  const unsigned stamp = w.stamp;
-  const double reopen_eps = 1e-9 * d.max_edge;
-  bool reopened = false;
-  auto greater = [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
-    return a.first > b.first;
-  };
-  // `near` marks vertices adjacent to the ball (relaxed from a vertex within r): they are accepted
-  // too, so that the faces cut by the rim see final corner distances; farther vertices stay
-  // tentative and propagate nothing. Accepted vertices may still improve (label-correcting): a
-  // vertex can be accepted before the triangle that carries its exact value is complete.
-  auto relax = [&](int v, double cand, bool from_inner) {
-    VertexState& s = w.vs[v];
-    if (from_inner) s.near = 1;
-    if (!(cand < s.dist)) return;
-    if (s.state == 2) {
-      if (!(cand < s.dist - reopen_eps)) return;
-      s.state = 1;
-      reopened = true;
-    } else if (s.state == 0) {
-      s.state = 1;
-      w.reached.push_back(v);
-    }
-    s.dist = cand;
-    w.heap.emplace_back(cand, v);
-    std::push_heap(w.heap.begin(), w.heap.end(), greater);
-  };
-
-  for (int c = 0; c < 3; ++c) relax(d.hot[source].v[c], d.cold[source].cd[c], true);
-
-  while (!w.heap.empty()) {
-    std::pop_heap(w.heap.begin(), w.heap.end(), greater);
-    const auto [dv, v] = w.heap.back();
-    w.heap.pop_back();
-    VertexState& sv = w.vs[v];
-    if (dv > sv.dist || sv.state == 2) continue;  // stale entry (lazy decrease-key)
-    const bool inner = dv <= r;
-    if (!inner && !sv.near) continue;
-    sv.state = 2;
-    if (inner) w.accepted.push_back(v);
-    for (int slot = d.vf_start[v]; slot < d.vf_start[v + 1]; ++slot) {
-      const int f = d.vf[slot] >> 2;
-      const int c = d.vf[slot] & 3;
-      const FaceHot& H = d.hot[f];
-      const int ca = c == 2 ? 0 : c + 1, cb = c == 0 ? 2 : c - 1;
-      const int a = H.v[ca], b = H.v[cb];
-      if (inner && w.face_stamp[f] != stamp) {
-        w.face_stamp[f] = stamp;
-        w.faces.push_back(f);
-      }
-      const VertexState& sa = w.vs[a];
-      const VertexState& sb = w.vs[b];
-      // A vertex outside the ball only refines its neighbours just outside (the ring); farther
-      // vertices would never be used.
-      if (!inner && !sa.near && !sb.near) continue;
-      double ta = dv + H.elen[c];   // edge (c, c+1) = v-a
-      double tb = dv + H.elen[cb];  // edge (c+2, c) = b-v
-      if (!H.degenerate) {
-        // Corner ca's opposite edge is (cb, c); corner cb's is (c, ca).
-        if (sb.state == 2) ta = std::min(ta, triangle_update(H, ca, sb.dist, dv));
-        if (sa.state == 2) tb = std::min(tb, triangle_update(H, cb, dv, sa.dist));
-      }
-      if (inner || sa.near) relax(a, ta, inner);
-      if (inner || sb.near) relax(b, tb, inner);
-    }
-  }
-  if (reopened) {  // a reopened vertex entered `accepted` twice: keep its first occurrence
-    std::vector<int>& acc = w.accepted;
-    size_t n = 0;
-    for (size_t i = 0; i < acc.size(); ++i) {
-      if (w.vs[acc[i]].state == 3) continue;
-      w.vs[acc[i]].state = 3;
-      acc[n++] = acc[i];
-    }
-    acc.resize(n);
-    for (int v : acc) w.vs[v].state = 2;
-  }
   for (int v : w.accepted) w.accepted_orig.push_back(d.vert_orig[v]);
-
-  // Faces: those incident to accepted vertices, plus rim faces cut by the circle through an edge
-  // whose endpoints are both outside.
-  auto emit = [&](int f, const double dc[3]) {
-    double dist, area;
+  w.out.clear();
+  for (int f : w.faces) {
     const FaceHot& H = d.hot[f];
     const FaceCold& C = d.cold[f];
+    double dc[3];
+    for (int c = 0; c < 3; ++c) dc[c] = w.vs[H.v[c]].dist;
+    double dist, area;
     face_quantities(H, C, dc, r, dist, area);
     if (f == source) {
       dist = 0;
@@ -505,34 +441,6 @@ const std::vector<BallFace>& GeodesicBall::compute(int source_face, double r) {
       }
     }
     if (area > 0) w.out.push_back({d.face_orig[f], dist, area, f});
-  };
-  auto corner_dists = [&](int f, double dc[3]) {
-    for (int c = 0; c < 3; ++c) dc[c] = w.vs[d.hot[f].v[c]].dist;
-  };
-  {  // the source first
-    double dc[3];
-    corner_dists(source, dc);
-    emit(source, dc);
-    w.face_stamp[source] = stamp;
-  }
-  const size_t n_inner = w.faces.size();
-  for (size_t i = 0; i < n_inner; ++i) {
-    const int f = w.faces[i];
-    double dc[3];
-    corner_dists(f, dc);
-    if (f != source) emit(f, dc);
-    if (dc[0] <= r && dc[1] <= r && dc[2] <= r) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int g = d.cold[f].nb[k];
-      if (g < 0 || w.face_stamp[g] == stamp) continue;
-      // g has no corner within r: only its shared edge can be cut by the circle.
-      double dg[3];
-      corner_dists(g, dg);
-      const int known = (dg[0] < kInf) + (dg[1] < kInf) + (dg[2] < kInf);
-      if (known < 2) continue;
-      w.face_stamp[g] = stamp;
-      emit(g, dg);
-    }
   }
   return w.out;
 }

@@ -1,6 +1,8 @@
 #include "lq/normals/filter_normals.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -198,6 +200,70 @@ TEST(FilterNormals, DiracFeaturesMergeAtHalfS) {
       << "sigma = 0.3 s < d/2: two maxima should persist";
 }
 
+// The clustered Gaussian (one geodesic chart per cluster of faces) against one geodesic ball per
+// face: the same on a developable surface, close on curved and noisy ones, and where a chart tears
+// (a tube thinner than the kernel) the faces concerned fall back to their own ball.
+double max_angle_between(const Eigen::MatrixX3d& a, const Eigen::MatrixX3d& b, double* mean = nullptr) {
+  double worst = 0, sum = 0;
+  for (int f = 0; f < a.rows(); ++f) {
+    const double x = angle_deg(a.row(f), b.row(f));
+    worst = std::max(worst, x);
+    sum += x;
+  }
+  if (mean) *mean = sum / a.rows();
+  return worst;
+}
+
+TEST(FilterNormals, ClusteredChartsMatchExactBallsOnACylinder) {
+  const TriMesh mesh = test::make_cylinder(1.0, 3.0, 64, 96);
+  NormalFilterOptions o;
+  o.sigma = 0.2;
+  o.cluster_radius = 0;
+  const auto exact = filter_normals(mesh, o);
+  EXPECT_EQ(exact.mean_cluster_faces, 0);
+  o.cluster_radius = 1.0;
+  const auto charts = filter_normals(mesh, o);
+  EXPECT_GT(charts.mean_cluster_faces, 20) << "faces share charts";
+  EXPECT_LT(charts.exact_ball_faces, static_cast<int>(mesh.n_faces()) / 2)
+      << "only faces near the two rims need their own ball";
+  EXPECT_GT(charts.exact_ball_faces, 0) << "faces whose ball reaches a rim use their own ball";
+  EXPECT_NEAR(charts.mean_ball_faces, exact.mean_ball_faces, 0.5);
+  EXPECT_LT(max_angle_between(exact.normals, charts.normals), 1e-5) << "degrees, developable surface";
+}
+
+TEST(FilterNormals, ClusteredChartsStayCloseToExactBallsOnANoisySphere) {
+  TriMesh mesh = test::make_icosphere(5, 1.0);
+  test::displace_randomly(mesh, 0.01, 5);
+  NormalFilterOptions o;
+  o.sigma = 0.1;
+  o.cluster_radius = 0;
+  const auto exact = filter_normals(mesh, o);
+  o.cluster_radius = 1.0;
+  const auto charts = filter_normals(mesh, o);
+  EXPECT_GT(charts.mean_cluster_faces, 20);
+  double mean = 0;
+  const double worst = max_angle_between(exact.normals, charts.normals, &mean);
+  EXPECT_LT(mean, 0.05) << "degrees";
+  EXPECT_LT(worst, 1.0) << "degrees";
+  std::printf("[ info ] noisy icosphere(5), sigma 0.1: clustered vs exact mean %.4f max %.3f deg, "
+              "%.1f faces per chart, %d exact balls\n", mean, worst, charts.mean_cluster_faces,
+              charts.exact_ball_faces);
+}
+
+TEST(FilterNormals, ClusteredChartsFallBackToBallsWhereTheyTear) {
+  // A tube of circumference 0.31 with a kernel radius of 0.3: the fronts meet behind the tube and
+  // every chart tears there, so faces use their own geodesic ball and agree with the exact method.
+  const TriMesh mesh = test::make_cylinder(0.05, 1.2, 16, 60);
+  NormalFilterOptions o;
+  o.sigma = 0.15;
+  o.cluster_radius = 0;
+  const auto exact = filter_normals(mesh, o);
+  o.cluster_radius = 1.0;
+  const auto charts = filter_normals(mesh, o);
+  EXPECT_GT(charts.exact_ball_faces, static_cast<int>(mesh.n_faces()) / 2);
+  EXPECT_LT(max_angle_between(exact.normals, charts.normals), 0.5) << "degrees";
+}
+
 TEST(FilterNormals, ThreadCountDoesNotChangeTheResult) {
   TriMesh mesh = test::make_icosphere(4, 1.0);
   test::displace_randomly(mesh, 0.02, 11);
@@ -216,6 +282,18 @@ TEST(FilterNormals, ThreadCountDoesNotChangeTheResult) {
       ASSERT_EQ(one.normals(f, k), three.normals(f, k)) << "threads 1 vs 3, face " << f;
     }
   EXPECT_EQ(one.mean_ball_faces, two.mean_ball_faces);
+  // Clustered charts on a mesh cut into several Morton ranges: the same clusters, the same sums.
+  TriMesh large = test::make_icosphere(6, 1.0);
+  test::displace_randomly(large, 0.005, 12);
+  o.sigma = 0.04;
+  o.threads = 1;
+  const auto c1 = filter_normals(large, o);
+  o.threads = 2;
+  const auto c2 = filter_normals(large, o);
+  EXPECT_GT(c1.mean_cluster_faces, 10);
+  for (int f = 0; f < c1.normals.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      ASSERT_EQ(c1.normals(f, k), c2.normals(f, k)) << "clustered threads 1 vs 2, face " << f;
   // The diffusion solver's sums run over fixed row blocks: also bitwise identical.
   TriMesh big = test::make_icosphere(6, 1.0);  // 81920 faces: several CG blocks
   o.method = Method::Diffusion;
@@ -335,6 +413,8 @@ TEST(FilterNormals, RejectsBadOptions) {
   EXPECT_THROW(filter_normals(mesh, with([](auto& o) { o.sigma = -1; })), InputError);
   EXPECT_THROW(filter_normals(mesh, with([](auto& o) { o.sigma = std::nan(""); })), InputError);
   EXPECT_THROW(filter_normals(mesh, with([](auto& o) { o.radius_factor = 0; })), InputError);
+  EXPECT_THROW(filter_normals(mesh, with([](auto& o) { o.cluster_radius = -0.1; })), InputError);
+  EXPECT_THROW(filter_normals(mesh, with([](auto& o) { o.cluster_radius = 2.5; })), InputError);
   EXPECT_THROW(filter_normals(mesh, with([](auto& o) { o.threads = -1; })), InputError);
   EXPECT_THROW(filter_normals(mesh, with([](auto& o) { o.diffusion_steps = 0; })), InputError);
   EXPECT_THROW(filter_normals(mesh, with([](auto& o) { o.face_sigma = Eigen::VectorXd::Ones(3); })),

@@ -1,6 +1,7 @@
 #include "lq/normals/geodesic_ball.h"
 
 #include <cmath>
+#include <random>
 #include <set>
 
 #include <Eigen/Geometry>
@@ -46,6 +47,60 @@ TEST(TriangleDiskArea, KnownValues) {
   const double a2[2] = {-10, 0}, b2[2] = {10, 0}, c2[2] = {0, 10}, seg[2] = {0, -0.5};
   const double theta = 2 * std::acos(0.5);
   EXPECT_NEAR(triangle_disk_area(a2, b2, c2, seg, 1.0), 0.5 * (theta - std::sin(theta)), 1e-12);
+}
+
+// Independent reference: the disk/triangle area as a sum of signed sector and triangle pieces over
+// the fans (center, edge), one atan2 per sector.
+double fan_piece(double ax, double ay, double bx, double by, double r) {
+  auto cross = [](double px, double py, double qx, double qy) { return px * qy - py * qx; };
+  auto sector = [&](double px, double py, double qx, double qy) {
+    return 0.5 * r * r * std::atan2(cross(px, py, qx, qy), px * qx + py * qy);
+  };
+  const double dx = bx - ax, dy = by - ay;
+  const double a = dx * dx + dy * dy;
+  if (a <= 0) return 0;
+  const double b = ax * dx + ay * dy;
+  const double c = ax * ax + ay * ay - r * r;
+  const double disc = b * b - a * c;
+  if (disc <= 0) return sector(ax, ay, bx, by);
+  const double t1 = (-b - std::sqrt(disc)) / a, t2 = (-b + std::sqrt(disc)) / a;
+  if (t2 <= 0 || t1 >= 1) return sector(ax, ay, bx, by);
+  const double s1 = std::max(t1, 0.0), s2 = std::min(t2, 1.0);
+  const double px = ax + s1 * dx, py = ay + s1 * dy, qx = ax + s2 * dx, qy = ay + s2 * dy;
+  return sector(ax, ay, px, py) + 0.5 * cross(px, py, qx, qy) + sector(qx, qy, bx, by);
+}
+
+double reference_disk_area(const double a[2], const double b[2], const double c[2],
+                           const double o[2], double r) {
+  const double P[3][2] = {{a[0] - o[0], a[1] - o[1]}, {b[0] - o[0], b[1] - o[1]},
+                          {c[0] - o[0], c[1] - o[1]}};
+  double s = 0;
+  for (int k = 0; k < 3; ++k) s += fan_piece(P[k][0], P[k][1], P[(k + 1) % 3][0], P[(k + 1) % 3][1], r);
+  return std::abs(s);
+}
+
+TEST(TriangleDiskArea, MatchesTheSectorFormulaOnRandomTriangles) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2, 2);
+  int cut = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double a[2] = {u(rng), u(rng)}, b[2] = {u(rng), u(rng)}, c[2] = {u(rng), u(rng)};
+    const double o[2] = {0.5 * u(rng), 0.5 * u(rng)};
+    const double r = 0.05 + std::abs(u(rng));
+    const double ref = reference_disk_area(a, b, c, o, r);
+    const double got = triangle_disk_area(a, b, c, o, r);
+    const double full = 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    cut += ref > 1e-9 && ref < std::min(full, M_PI * r * r) - 1e-9;
+    ASSERT_NEAR(got, ref, 1e-11 * (1 + ref)) << "triangle " << i;
+  }
+  EXPECT_GT(cut, 5000) << "most random cases should be partial overlaps";
+  // Near-tangent and short arcs (the kernel rim: chord much shorter than r), both series and atan2.
+  for (double r : {1.0, 10.0, 100.0, 1000.0}) {
+    const double a[2] = {-0.3, r - 0.01}, b[2] = {0.4, r - 0.02}, c[2] = {0.1, r + 0.3};
+    const double o[2] = {0, 0};
+    EXPECT_NEAR(triangle_disk_area(a, b, c, o, r), reference_disk_area(a, b, c, o, r), 1e-10)
+        << "r " << r;
+  }
 }
 
 TEST(GeodesicBall, PlaneDistancesAndAreasAreExact) {

@@ -64,6 +64,12 @@ struct NormalFilterOptions {
     Diffusion,  //!< implicit heat flow (the fast alternative; ignores radius_factor)
   };
   Method method = Method::Gaussian;
+  //! Gaussian only: how the geodesic distances are found. > 0: the sources are grouped into
+  //! clusters of faces within cluster_radius · r of a seed face, and one geodesic chart from the
+  //! seed (geodesic_chart.h) gives the distances of all of them (an order of magnitude faster; the
+  //! same result on developable surfaces, see the accuracy note above). 0: one geodesic ball per
+  //! face (geodesic_ball.h). In [0, 2].
+  double cluster_radius = 1.0;
   //! Diffusion only: number of equal backward-Euler steps splitting t = σ²/2 (>= 1).
   int diffusion_steps = 1;
   enum class Solver {
@@ -84,6 +90,9 @@ struct NormalFilterResult {
   double mean_angle_deg = 0;   //!< mean angle between N(f) and n̂(f), degrees, non-degenerate faces
   double max_angle_deg = 0;    //!< max of the same
   double mean_ball_faces = 0;  //!< Gaussian: mean number of faces in B_r(f) (0 for diffusion or σ = 0)
+  double mean_cluster_faces = 0;  //!< Gaussian with cluster_radius > 0: mean faces per chart
+  int exact_ball_faces = 0;  //!< Gaussian with cluster_radius > 0: faces near a tear or boundary of
+                             //!< their chart, filtered with their own geodesic ball instead
   int degenerate_faces = 0;    //!< zero-area faces in the input
   int fallback_faces = 0;      //!< faces whose weighted sum vanished (see conventions above)
   int threads = 1;             //!< threads actually used

@@ -68,7 +68,8 @@ class GeodesicBallMesh {
   //! \brief Build the compact arrays once (O(#F)).
   //! \param[in] mesh triangle mesh; may have boundaries, several components, degenerate faces.
   //! \pre mesh is a manifold triangle mesh (OpenMesh guarantees it); it is copied, not referenced.
-  explicit GeodesicBallMesh(const TriMesh& mesh);
+  //! \param[in] threads threads for the build (>= 1; the result does not depend on it).
+  explicit GeodesicBallMesh(const TriMesh& mesh, int threads = 1);
   ~GeodesicBallMesh();
   GeodesicBallMesh(const GeodesicBallMesh&) = delete;
   GeodesicBallMesh& operator=(const GeodesicBallMesh&) = delete;

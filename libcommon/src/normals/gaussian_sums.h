@@ -1,0 +1,36 @@
+#pragma once
+// Internal to the normals module: the unnormalized sums of the geodesic Gaussian filter (paper §3),
+//   S(f) = Σ_{f' ∈ B_r(f)} N(f') G_σ(f)(dist(c(f), c(f'))) area(f' ∩ B_r(f)),  r = radius_factor σ(f),
+// for every face with σ(f) > 0 (rows of faces with σ(f) = 0 hold N(f)). Two ways to get them:
+// one geodesic ball per face (exact_gaussian.cpp), or one geodesic chart per cluster of nearby
+// faces (clustered_gaussian.cpp, the default: an order of magnitude faster at the same result on a
+// developable surface). Both are bitwise deterministic for any thread count.
+
+#include <Eigen/Core>
+
+#include "lq/mesh/mesh_types.h"
+#include "lq/util/progress.h"
+
+namespace lq {
+namespace detail {
+
+struct GaussianSums {
+  Eigen::MatrixX3d sums;       // #F by 3
+  double mean_ball_faces = 0;  // mean number of faces with positive weight, faces with σ > 0
+  double mean_cluster_faces = 0;  // clustered: mean sources per chart (0 for the exact method)
+  long long exact_faces = 0;      // clustered: sources whose ball met a tear or a boundary of their
+                                  // chart and was computed as one geodesic ball instead
+};
+
+GaussianSums exact_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
+                                 const Eigen::VectorXd& sigma, double radius_factor, int threads,
+                                 const Progress& progress);
+
+// cluster_fraction: clusters reach at most cluster_fraction · r of their seed (> 0).
+GaussianSums clustered_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
+                                     const Eigen::VectorXd& sigma, double radius_factor,
+                                     double cluster_fraction, int threads,
+                                     const Progress& progress);
+
+}  // namespace detail
+}  // namespace lq
