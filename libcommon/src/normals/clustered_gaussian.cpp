@@ -114,8 +114,8 @@ struct Worker {
 // edges are far from its true edges); and at a boundary, where straight chart lines cut across
 // holes and concave rims that geodesics go around. A chart edge more than 1.5 times longer or
 // shorter than the true edge marks a tear (on developable surfaces the ratio is 1; the threshold
-// trades accuracy for speed: 1.25 sends 3x more faces to the exact path on the igea scan for half
-// the angle error, see docs/RESULTS.md).
+// trades accuracy for speed: 1.25 sends 3.6x more faces to the exact path on the igea scan and
+// lowers the mean angle difference by a fifth only, see docs/RESULTS.md).
 bool unreliable_face(const GeodesicBallMesh::Data& d, const ChartFace& cf) {
   const front::FaceCold& C = d.cold[cf.local];
   if (C.nb[0] < 0 || C.nb[1] < 0 || C.nb[2] < 0) return true;

@@ -9,6 +9,24 @@
 //! accuracy statement). G_σ(x) = exp(-x²/2σ²) (the constant factor cancels in the normalization).
 //! Paper default: σ = s/2 for a target edge length s, r = 2σ; with a sizing field S(f), σ(f) = S(f)/2.
 //!
+//! How the geodesic distances are found (NormalFilterOptions::cluster_radius):
+//! - 0: one truncated fast marching per face (GeodesicBall). Distances and rim areas as stated in
+//!   geodesic_ball.h.
+//! - > 0 (default 1): faces are grouped into clusters of faces within cluster_radius · r of a seed,
+//!   and one geodesic chart from the seed's barycenter (geodesic_chart.h) serves every member.
+//!   - The distance from member m to f' is the chart distance between their barycenters.
+//!   - The area of f' inside B_r(m) is the chart triangle clipped by the disk (exact clipping),
+//!     scaled to the true area.
+//!   - A member whose disk reaches a boundary face, or a chart tear, is filtered with its own
+//!     GeodesicBall instead. A tear is a face whose chart edges are more than 1.5× longer or
+//!     shorter than its true ones: fronts that went around a thin part or a cone meet there.
+//!     Near a boundary, straight chart lines would cut across holes that geodesics go around.
+//!   - Balls under 100 faces on average use GeodesicBall throughout: charts do not pay there.
+//!   - Identical to the per-face method on developable surfaces (tested: 1e-5° on a cylinder).
+//!   - Against it, measured on the scans at s = 1% and 3% (docs/RESULTS.md), the angle between
+//!     the two n̂ is 0.005–0.05° mean and 0.04–0.24° at the 95th percentile. It reaches a few
+//!     degrees at most, on faces whose normal the filter turns by 15–30°.
+//!
 //! Diffusion: backward-Euler heat flow of the three coordinates of the face normal field,
 //!   (M + L_κ) u = M N,  u = n̂ before renormalization,
 //! with M = diag(face areas) and L_κ the face-based (dual-edge, two-point flux) Laplacian whose
@@ -26,10 +44,14 @@
 //! smooth regions and differ near sharp and thin features (the resolvent's heavier tails reach
 //! past the Gaussian's truncation radius), so diffusion flips fewer faces on thin parts.
 //!
-//! Cost (measured with scripts/bench-normals on this 2-core machine, shared and loaded, igea scan
-//! subdivided to 1.07M faces, s = 1% of the diagonal, 2 threads): Gaussian 112 s CPU (451 faces
-//! per ball, ~0.23 µs per ball face), diffusion 2.9 s CPU. The Gaussian cost grows with the ball
-//! size, i.e. with (σ / edge length)².
+//! Cost (scripts/bench-normals on this 2-core machine, idle; igea scan subdivided to 1.07M faces,
+//! s = 1% of the diagonal, 2 threads, 407 faces per ball):
+//! - Gaussian with clustered charts: 9.5 s wall, 17.6 s CPU.
+//! - Gaussian with one ball per face: 47.8 s wall.
+//! - Diffusion: 1.9 s wall, 3.0 s CPU.
+//! The Gaussian cost grows with the ball size, i.e. with (σ / edge length)². The charts' share of
+//! it falls with the cluster size; what remains is per face pair (one exp) and per rim face (one
+//! exact clip).
 //!
 //! Conventions and special cases (normative):
 //! - Output n̂ is #F by 3, unit length, in the model frame, one row per face index.
