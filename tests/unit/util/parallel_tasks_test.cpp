@@ -1,6 +1,8 @@
 #include "lq/util/parallel_tasks.h"
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <stdexcept>
 #include <vector>
 
@@ -40,20 +42,25 @@ TEST(ParallelTasks, ReportsWeightedProgressAndCancels) {
   EXPECT_EQ(seen.front(), 0.0);
   EXPECT_EQ(seen.back(), 1.0);
   for (size_t i = 1; i < seen.size(); ++i) EXPECT_LE(seen[i - 1], seen[i]);
+  // Tasks that take a little time, so that stopping early is observable even on a loaded machine.
   std::atomic<int> ran{0};
-  EXPECT_THROW(parallel_tasks(100000, 2, [&](int, int) { ++ran; }, {},
+  EXPECT_THROW(parallel_tasks(20000, 2, [&](int, int) {
+    ++ran;
+    std::this_thread::sleep_for(std::chrono::microseconds(20));
+  }, {},
                               [](double x, const std::string&) { return x < 0.2; }, "work"),
                Cancelled);
-  EXPECT_LT(ran.load(), 100000) << "cancelling stops the remaining tasks";
+  EXPECT_LT(ran.load(), 20000) << "cancelling stops the remaining tasks";
 }
 
 TEST(ParallelTasks, RethrowsTheFirstError) {
   std::atomic<int> ran{0};
-  EXPECT_THROW(parallel_tasks(10000, 2, [&](int, int i) {
+  EXPECT_THROW(parallel_tasks(20000, 2, [&](int, int i) {
     ++ran;
     if (i == 10) throw std::runtime_error("task 10 failed");
+    std::this_thread::sleep_for(std::chrono::microseconds(20));
   }, {}, {}, "work"), std::runtime_error);
-  EXPECT_LT(ran.load(), 10000) << "an error stops the other threads";
+  EXPECT_LT(ran.load(), 20000) << "an error stops the other threads";
 }
 
 }  // namespace
