@@ -1,4 +1,6 @@
 // End-to-end tests of lq-normals: the real executable on real and malformed meshes.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -25,6 +27,7 @@ TEST(LqNormals, HelpExplainsEveryFlagAndExitsZero) {
   const auto r = run_command(tool() + " --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* flag : {"--target-edge-length", "--sigma", "--sizing", "--method", "--threads", "--quiet",
+                           "--cluster-radius",
                            "--relative-edge-length", "--target-quads", "Exit status"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag << " missing from --help";
 }
@@ -33,6 +36,33 @@ TEST(LqNormals, UsageErrorsExitTwo) {
   EXPECT_EQ(run_command(tool()).exit_code, 2);
   EXPECT_EQ(run_command(tool() + " a.obj -o x.normals.ply --method magic -s 1").exit_code, 2);
   EXPECT_EQ(run_command(tool() + " a.obj -o x.normals.ply --no-such-flag").exit_code, 2);
+  EXPECT_EQ(run_command(tool() + " a.obj -o x.normals.ply -s 1 --cluster-radius 3").exit_code, 2);
+}
+
+TEST(LqNormals, SharedChartsAgreeWithOneBallPerFaceOnARealScan) {
+  // The lion scan at s = 3%: balls of about 300 faces, so the default shares charts.
+  const std::string dir = lq::test::temp_dir("normals-e2e");
+  const std::string in = lq::test::shared_data("lionstatue_scan.obj");
+  const std::string flags = " --relative-edge-length 0.03 -q";
+  ASSERT_EQ(run_command(tool() + " " + in + " -o " + dir + "/charts.normals.ply" + flags).exit_code, 0);
+  ASSERT_EQ(run_command(tool() + " " + in + " -o " + dir + "/balls.normals.ply" + flags +
+                        " --cluster-radius 0").exit_code, 0);
+  const auto charts = read_json(dir + "/charts.normals.json");
+  const auto balls = read_json(dir + "/balls.normals.json");
+  EXPECT_EQ(charts["parameters"]["cluster_radius"].get<double>(), 1.0);
+  EXPECT_GT(charts["stats"]["mean_cluster_faces"].get<double>(), 10);
+  EXPECT_EQ(balls["stats"]["mean_cluster_faces"].get<double>(), 0);
+  EXPECT_EQ(balls["stats"]["exact_ball_faces"].get<int>(), 0);
+  const auto a = lq::formats::read_stage(dir + "/charts.normals.ply", "lq.normals", 1);
+  const auto b = lq::formats::read_stage(dir + "/balls.normals.ply", "lq.normals", 1);
+  const Eigen::MatrixXd na = a.file.columns(lq::formats::Element::Face, {"lq_nx", "lq_ny", "lq_nz"});
+  const Eigen::MatrixXd nb = b.file.columns(lq::formats::Element::Face, {"lq_nx", "lq_ny", "lq_nz"});
+  ASSERT_EQ(na.rows(), nb.rows());
+  double sum = 0;
+  for (Eigen::Index f = 0; f < na.rows(); ++f)
+    sum += std::acos(std::min(1.0, na.row(f).dot(nb.row(f)))) * 180 / M_PI;
+  EXPECT_LT(sum / na.rows(), 0.1) << "mean angle between the two, degrees";
+  EXPECT_EQ(charts["stats"]["flipped_faces"], balls["stats"]["flipped_faces"]);
 }
 
 TEST(LqNormals, WritesStageFileAndSidecar) {
