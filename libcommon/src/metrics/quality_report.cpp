@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -40,15 +41,18 @@ QualityReport quality_report(const QuadMesh& quads, const TriMesh& input, double
   std::set<std::pair<int, int>> edges;
   for (const auto& f : quads.faces)
     for (size_t i = 0; i < f.size(); ++i) edges.insert(std::minmax(f[i], f[(i + 1) % f.size()]));
-  double sum = 0, sum2 = 0;
-  for (const auto& [a, b] : edges) {
-    const double l = (pos(a) - pos(b)).norm() / s;
-    sum += l, sum2 += l * l;
-  }
-  if (!edges.empty()) {
-    const double n = double(edges.size());
+  // Two passes (mean, then squared deviations): E[x²] - E[x]² loses all digits on uniform edges.
+  std::vector<double> lengths;
+  lengths.reserve(edges.size());
+  for (const auto& [a, b] : edges) lengths.push_back((pos(a) - pos(b)).norm() / s);
+  if (!lengths.empty()) {
+    const double n = double(lengths.size());
+    double sum = 0;
+    for (double l : lengths) sum += l;
     q.edge_length_mean = sum / n;
-    q.edge_length_std = std::sqrt(std::max(0.0, sum2 / n - q.edge_length_mean * q.edge_length_mean));
+    double dev2 = 0;
+    for (double l : lengths) dev2 += (l - q.edge_length_mean) * (l - q.edge_length_mean);
+    q.edge_length_std = std::sqrt(dev2 / n);
   }
   // Angles and scaled Jacobians of the quads.
   double dev_sum = 0, sj_sum = 0;

@@ -161,6 +161,18 @@ TEST(ScaledJacobian, KnownShapes) {
   EXPECT_EQ(scaled_jacobian(degenerate), 0.0);
 }
 
+TEST(QualityReport, EdgeLengthSpreadOfTwoLengths) {
+  // One 1 x 3 quad: edges 1, 3, 1, 3, so the mean is 2 and the standard deviation 1.
+  QuadMesh q;
+  q.vertices.resize(4, 3);
+  q.vertices << 0, 0, 0, 1, 0, 0, 1, 3, 0, 0, 3, 0;
+  q.faces = {{0, 1, 2, 3}};
+  const TriMesh input = test::make_grid(1, 1, 1.0, 3.0);
+  const QualityReport r = quality_report(q, input, 1.0);
+  EXPECT_NEAR(r.edge_length_mean, 2.0, 1e-14);
+  EXPECT_NEAR(r.edge_length_std, 1.0, 1e-14);
+}
+
 TEST(QualityReport, UnitGridAgainstItsTriangulation) {
   const TriMesh input = test::make_grid(4, 4, 4.0, 4.0);
   const QuadMesh q = grid_quads(4, 4);
@@ -169,7 +181,7 @@ TEST(QualityReport, UnitGridAgainstItsTriangulation) {
   EXPECT_EQ(r.other_faces, 0);
   EXPECT_DOUBLE_EQ(r.quad_fraction, 1.0);
   EXPECT_NEAR(r.edge_length_mean, 2.0, 1e-12);  // unit edges, s = 0.5
-  EXPECT_NEAR(r.edge_length_std, 0.0, 1e-9);
+  EXPECT_NEAR(r.edge_length_std, 0.0, 1e-14);  // two-pass: no cancellation on uniform edges
   EXPECT_NEAR(r.angle_deviation_mean_deg, 0.0, 1e-9);
   EXPECT_NEAR(r.angle_deviation_max_deg, 0.0, 1e-9);
   EXPECT_NEAR(r.scaled_jacobian_min, 1.0, 1e-12);
