@@ -264,6 +264,30 @@ TEST(FilterNormals, ClusteredChartsFallBackToBallsWhereTheyTear) {
   EXPECT_LT(max_angle_between(exact.normals, charts.normals), 0.5) << "degrees";
 }
 
+TEST(FilterNormals, ClusteredChartsFollowAVaryingSigma) {
+  // A sizing field: σ grows with z from 0.05 to 0.15, and a band of faces has σ = 0 (kept exactly).
+  TriMesh mesh = test::make_icosphere(5, 1.0);
+  test::displace_randomly(mesh, 0.003, 9);
+  const Eigen::MatrixX3d C = face_barycenters(mesh);
+  NormalFilterOptions o;
+  o.face_sigma.resize(C.rows());
+  for (int f = 0; f < C.rows(); ++f)
+    o.face_sigma[f] = std::abs(C(f, 2) - 0.3) < 0.05 ? 0.0 : 0.1 + 0.05 * C(f, 2);
+  o.cluster_radius = 0;
+  const auto exact = filter_normals(mesh, o);
+  o.cluster_radius = 1.0;
+  const auto charts = filter_normals(mesh, o);
+  EXPECT_GT(charts.mean_cluster_faces, 10);
+  const Eigen::MatrixX3d N = face_normals(mesh);
+  for (int f = 0; f < C.rows(); ++f)
+    if (o.face_sigma[f] == 0)
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(charts.normals(f, k), N(f, k)) << "σ = 0, face " << f;
+  double mean = 0;
+  const double worst = max_angle_between(exact.normals, charts.normals, &mean);
+  EXPECT_LT(mean, 0.05) << "degrees";
+  EXPECT_LT(worst, 1.0) << "degrees";
+}
+
 TEST(FilterNormals, ThreadCountDoesNotChangeTheResult) {
   TriMesh mesh = test::make_icosphere(4, 1.0);
   test::displace_randomly(mesh, 0.02, 11);
@@ -356,6 +380,18 @@ TEST(FilterNormals, DegenerateFacesGetTheirNeighbourhood) {
       EXPECT_GT(r.normals(degenerate, 2), 0.9)
           << "sigma " << sigma << " method " << int(m) << ": degenerate face gets ~ +z";
     }
+  // The same on a finer grid, where balls are large enough for the clustered charts.
+  TriMesh fine = test::make_grid(40, 40);
+  auto fid = [](int i, int j) { return j * 41 + i; };
+  fine.set_point(VertexHandle(fid(21, 20)),
+                 0.5 * (fine.point(VertexHandle(fid(20, 20))) + fine.point(VertexHandle(fid(21, 21)))));
+  NormalFilterOptions o;
+  o.sigma = 0.1;
+  const auto r = filter_normals(fine, o);
+  EXPECT_GT(r.mean_cluster_faces, 10) << "charts were used";
+  EXPECT_EQ(r.degenerate_faces, 1);
+  expect_unit(r.normals, "degenerate, clustered");
+  for (int f = 0; f < r.normals.rows(); ++f) ASSERT_GT(r.normals(f, 2), 0.999) << "face " << f;
 }
 
 TEST(FilterNormals, PerFaceSigmaOverridesSigma) {
