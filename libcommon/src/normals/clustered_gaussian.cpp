@@ -183,19 +183,8 @@ GaussianSums clustered_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d
 
   auto exact_member = [&](Worker& w, int m) {  // one geodesic ball, as exact_gaussian.cpp
     if (!w.ball) w.ball = std::make_unique<GeodesicBall>(gm);
-    const double inv = -0.5 / (sig[m] * sig[m]);
-    double x = 0, y = 0, z = 0;
     const auto& b = w.ball->compute(order[m], radius[m]);
-    for (const BallFace& e : b) {
-      const double wgt = std::exp(e.distance * e.distance * inv) * e.area;
-      const double* n = &n3[3 * static_cast<size_t>(e.local)];
-      x += wgt * n[0];
-      y += wgt * n[1];
-      z += wgt * n[2];
-    }
-    out[3 * m] = x;
-    out[3 * m + 1] = y;
-    out[3 * m + 2] = z;
+    ball_sum(b, sig[m], n3, &out[3 * static_cast<size_t>(m)]);
     ball_size[m] = static_cast<int>(b.size());
   };
 
@@ -328,14 +317,8 @@ GaussianSums clustered_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d
                  progress, "filtering normals");
 
   GaussianSums res;
-  long long total = 0;
   int counted = 0;
-  for (int i = 0; i < nf; ++i)
-    if (sig[i] > 0) {
-      total += ball_size[i];
-      ++counted;
-    }
-  res.mean_ball_faces = counted ? static_cast<double>(total) / counted : 0.0;
+  res.mean_ball_faces = mean_ball_faces(ball_size, sig.data(), nf, &counted);
   for (const Worker& w : workers) res.exact_faces += w.exact_members;
   res.mean_cluster_faces = clusters.size() ? static_cast<double>(counted) / clusters.size() : 0.0;
   res.sums.resize(nf, 3);

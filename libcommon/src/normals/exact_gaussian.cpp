@@ -8,6 +8,33 @@
 namespace lq {
 namespace detail {
 
+double mean_ball_faces(const std::vector<int>& size, const double* sigma, int n, int* filtered) {
+  long long total = 0;
+  *filtered = 0;
+  for (int i = 0; i < n; ++i)
+    if (sigma[i] > 0) {
+      total += size[i];
+      ++*filtered;
+    }
+  return *filtered ? static_cast<double>(total) / *filtered : 0.0;
+}
+
+void ball_sum(const std::vector<BallFace>& ball, double sigma, const std::vector<double>& n3,
+              double* out) {
+  const double inv = -0.5 / (sigma * sigma);
+  double x = 0, y = 0, z = 0;
+  for (const BallFace& e : ball) {
+    const double wgt = std::exp(e.distance * e.distance * inv) * e.area;
+    const double* n = &n3[3 * static_cast<size_t>(e.local)];
+    x += wgt * n[0];
+    y += wgt * n[1];
+    z += wgt * n[2];
+  }
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+}
+
 GaussianSums exact_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
                                  const Eigen::VectorXd& sigma, double radius_factor, int threads,
                                  const Progress& progress) {
@@ -39,18 +66,7 @@ GaussianSums exact_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
             continue;
           }
           const std::vector<BallFace>& b = ball.compute(f, radius_factor * s);
-          const double inv = -0.5 / (s * s);
-          double x = 0, y = 0, z = 0;
-          for (const BallFace& e : b) {
-            const double wgt = std::exp(e.distance * e.distance * inv) * e.area;
-            const double* n = &n3[3 * static_cast<size_t>(e.local)];
-            x += wgt * n[0];
-            y += wgt * n[1];
-            z += wgt * n[2];
-          }
-          out[3 * f] = x;
-          out[3 * f + 1] = y;
-          out[3 * f + 2] = z;
+          ball_sum(b, s, n3, &out[3 * static_cast<size_t>(f)]);
           ball_size[f] = static_cast<int>(b.size());
         }
       },
@@ -58,14 +74,8 @@ GaussianSums exact_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
       progress, "filtering normals");
 
   GaussianSums res;
-  long long total = 0;
-  int counted = 0;
-  for (int f = 0; f < nf; ++f)
-    if (sigma[f] > 0) {
-      total += ball_size[f];
-      ++counted;
-    }
-  res.mean_ball_faces = counted ? static_cast<double>(total) / counted : 0.0;
+  int filtered = 0;
+  res.mean_ball_faces = mean_ball_faces(ball_size, sigma.data(), nf, &filtered);
   res.sums.resize(nf, 3);
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) res.sums(f, k) = out[3 * f + k];

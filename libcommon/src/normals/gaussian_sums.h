@@ -6,13 +6,24 @@
 // faces (clustered_gaussian.cpp, the default: an order of magnitude faster at the same result on a
 // developable surface). Both are bitwise deterministic for any thread count.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "lq/mesh/mesh_types.h"
+#include "lq/normals/geodesic_ball.h"
 #include "lq/util/progress.h"
 
 namespace lq {
 namespace detail {
+
+// The Gaussian sum over one geodesic ball: Σ exp(-d²/2σ²) · area · N(face), N read from n3 (three
+// values per face in GeodesicBallMesh::face_order(), indexed by BallFace::local). Writes out[0..2].
+void ball_sum(const std::vector<BallFace>& ball, double sigma, const std::vector<double>& n3,
+              double* out);
+
+// Mean of size[i] over the faces with sigma[i] > 0 (n entries each); their count in *filtered.
+double mean_ball_faces(const std::vector<int>& size, const double* sigma, int n, int* filtered);
 
 struct GaussianSums {
   Eigen::MatrixX3d sums;       // #F by 3

@@ -214,15 +214,25 @@ double max_angle_between(const Eigen::MatrixX3d& a, const Eigen::MatrixX3d& b, d
   return worst;
 }
 
+// Filter twice with the same options: one geodesic ball per face, then shared charts.
+struct ExactAndCharts {
+  NormalFilterResult exact, charts;
+};
+ExactAndCharts exact_and_charts(const TriMesh& mesh, NormalFilterOptions o) {
+  ExactAndCharts r;
+  o.cluster_radius = 0;
+  r.exact = filter_normals(mesh, o);
+  o.cluster_radius = 1.0;
+  r.charts = filter_normals(mesh, o);
+  return r;
+}
+
 TEST(FilterNormals, ClusteredChartsMatchExactBallsOnACylinder) {
   const TriMesh mesh = test::make_cylinder(1.0, 3.0, 64, 96);
   NormalFilterOptions o;
   o.sigma = 0.2;
-  o.cluster_radius = 0;
-  const auto exact = filter_normals(mesh, o);
+  const auto [exact, charts] = exact_and_charts(mesh, o);
   EXPECT_EQ(exact.mean_cluster_faces, 0);
-  o.cluster_radius = 1.0;
-  const auto charts = filter_normals(mesh, o);
   EXPECT_GT(charts.mean_cluster_faces, 20) << "faces share charts";
   EXPECT_LT(charts.exact_ball_faces, static_cast<int>(mesh.n_faces()) / 2)
       << "only faces near the two rims need their own ball";
@@ -236,10 +246,7 @@ TEST(FilterNormals, ClusteredChartsStayCloseToExactBallsOnANoisySphere) {
   test::displace_randomly(mesh, 0.01, 5);
   NormalFilterOptions o;
   o.sigma = 0.1;
-  o.cluster_radius = 0;
-  const auto exact = filter_normals(mesh, o);
-  o.cluster_radius = 1.0;
-  const auto charts = filter_normals(mesh, o);
+  const auto [exact, charts] = exact_and_charts(mesh, o);
   EXPECT_GT(charts.mean_cluster_faces, 20);
   double mean = 0;
   const double worst = max_angle_between(exact.normals, charts.normals, &mean);
@@ -256,10 +263,7 @@ TEST(FilterNormals, ClusteredChartsFallBackToBallsWhereTheyTear) {
   const TriMesh mesh = test::make_cylinder(0.05, 1.2, 16, 60);
   NormalFilterOptions o;
   o.sigma = 0.15;
-  o.cluster_radius = 0;
-  const auto exact = filter_normals(mesh, o);
-  o.cluster_radius = 1.0;
-  const auto charts = filter_normals(mesh, o);
+  const auto [exact, charts] = exact_and_charts(mesh, o);
   EXPECT_GT(charts.exact_ball_faces, static_cast<int>(mesh.n_faces()) / 2);
   EXPECT_LT(max_angle_between(exact.normals, charts.normals), 0.5) << "degrees";
 }
@@ -273,10 +277,7 @@ TEST(FilterNormals, ClusteredChartsFollowAVaryingSigma) {
   o.face_sigma.resize(C.rows());
   for (int f = 0; f < C.rows(); ++f)
     o.face_sigma[f] = std::abs(C(f, 2) - 0.3) < 0.05 ? 0.0 : 0.1 + 0.05 * C(f, 2);
-  o.cluster_radius = 0;
-  const auto exact = filter_normals(mesh, o);
-  o.cluster_radius = 1.0;
-  const auto charts = filter_normals(mesh, o);
+  const auto [exact, charts] = exact_and_charts(mesh, o);
   EXPECT_GT(charts.mean_cluster_faces, 10);
   const Eigen::MatrixX3d N = face_normals(mesh);
   for (int f = 0; f < C.rows(); ++f)
@@ -286,6 +287,12 @@ TEST(FilterNormals, ClusteredChartsFollowAVaryingSigma) {
   const double worst = max_angle_between(exact.normals, charts.normals, &mean);
   EXPECT_LT(mean, 0.05) << "degrees";
   EXPECT_LT(worst, 1.0) << "degrees";
+}
+
+void expect_bitwise_equal(const Eigen::MatrixX3d& a, const Eigen::MatrixX3d& b, const char* what) {
+  ASSERT_EQ(a.rows(), b.rows()) << what;
+  for (int f = 0; f < a.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(a(f, k), b(f, k)) << what << ", face " << f;
 }
 
 TEST(FilterNormals, ThreadCountDoesNotChangeTheResult) {
@@ -300,11 +307,8 @@ TEST(FilterNormals, ThreadCountDoesNotChangeTheResult) {
   o.threads = 3;
   const auto three = filter_normals(mesh, o);
   EXPECT_EQ(two.threads, 2);
-  for (int f = 0; f < one.normals.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      ASSERT_EQ(one.normals(f, k), two.normals(f, k)) << "threads 1 vs 2, face " << f;
-      ASSERT_EQ(one.normals(f, k), three.normals(f, k)) << "threads 1 vs 3, face " << f;
-    }
+  expect_bitwise_equal(one.normals, two.normals, "threads 1 vs 2");
+  expect_bitwise_equal(one.normals, three.normals, "threads 1 vs 3");
   EXPECT_EQ(one.mean_ball_faces, two.mean_ball_faces);
   // Clustered charts on a mesh cut into several Morton ranges: the same clusters, the same sums.
   TriMesh large = test::make_icosphere(6, 1.0);
@@ -315,9 +319,7 @@ TEST(FilterNormals, ThreadCountDoesNotChangeTheResult) {
   o.threads = 2;
   const auto c2 = filter_normals(large, o);
   EXPECT_GT(c1.mean_cluster_faces, 10);
-  for (int f = 0; f < c1.normals.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      ASSERT_EQ(c1.normals(f, k), c2.normals(f, k)) << "clustered threads 1 vs 2, face " << f;
+  expect_bitwise_equal(c1.normals, c2.normals, "clustered, threads 1 vs 2");
   // The diffusion solver's sums run over fixed row blocks: also bitwise identical.
   TriMesh big = test::make_icosphere(6, 1.0);  // 81920 faces: several CG blocks
   o.method = Method::Diffusion;
@@ -325,9 +327,7 @@ TEST(FilterNormals, ThreadCountDoesNotChangeTheResult) {
   const auto d1 = filter_normals(big, o);
   o.threads = 2;
   const auto d2 = filter_normals(big, o);
-  for (int f = 0; f < d1.normals.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      ASSERT_EQ(d1.normals(f, k), d2.normals(f, k)) << "diffusion threads 1 vs 2, face " << f;
+  expect_bitwise_equal(d1.normals, d2.normals, "diffusion, threads 1 vs 2");
 }
 
 TEST(FilterNormals, DiffusionAgreesWithGaussianOnSmoothMesh) {
