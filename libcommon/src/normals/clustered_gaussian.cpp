@@ -46,8 +46,10 @@ inline double exp_nonpositive(double x) {
 }
 
 constexpr double kTearRatio = 1.5;
-// Below this many faces in an average ball (π r² / mean face area), charts do not pay.
-constexpr double kMinBallFaces = 100;
+// Below this many faces in an average ball (π r² / mean face area), charts do not pay: on fandisk
+// and the dragon statue at s = 1% (13 and 26 faces per ball) both ways take the same time, on the
+// bunny scan (39) charts are 1.5x faster.
+constexpr double kMinBallFaces = 20;
 
 // The faces of one chart, as flat arrays for the inner loop over members.
 struct ChartArrays {

@@ -21,7 +21,9 @@
 //!     GeodesicBall instead. A tear is a face whose chart edges are more than 1.5× longer or
 //!     shorter than its true ones: fronts that went around a thin part or a cone meet there.
 //!     Near a boundary, straight chart lines would cut across holes that geodesics go around.
-//!   - Balls under 100 faces on average use GeodesicBall throughout: charts do not pay there.
+//!   - When the average ball holds fewer than about 20 faces (π r² over the mean face area; e.g.
+//!     fandisk or the dragon statue at s = 1%), GeodesicBall is used throughout: charts do not
+//!     pay there.
 //!   - Identical to the per-face method on developable surfaces (tested: 1e-5° on a cylinder).
 //!   - Against it, measured on the scans at s = 1% and 3% (docs/RESULTS.md), the angle between
 //!     the two n̂ is 0.005–0.05° mean and 0.04–0.24° at the 95th percentile. It reaches a few
