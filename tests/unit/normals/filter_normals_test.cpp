@@ -241,6 +241,27 @@ TEST(FilterNormals, ClusteredChartsMatchExactBallsOnACylinder) {
   EXPECT_LT(max_angle_between(exact.normals, charts.normals), 1e-5) << "degrees, developable surface";
 }
 
+TEST(FilterNormals, ClusteredChartsGoAroundHoles) {
+  // A developable cylinder with a square hole: straight chart lines across the hole would be
+  // shortcuts, so members whose ball reaches the hole's rim use their own ball. The result must
+  // equal one ball per face, as on the whole cylinder.
+  const TriMesh full = test::make_cylinder(1.0, 3.0, 64, 96);
+  const Eigen::MatrixX3d V = vertex_positions(full), C = face_barycenters(full);
+  const Eigen::MatrixX3i F = face_indices(full);
+  std::vector<int> keep;
+  for (int f = 0; f < F.rows(); ++f)
+    if (!(std::abs(C(f, 2) - 1.5) < 0.25 && C(f, 0) < -0.9)) keep.push_back(f);  // hole at x = -R
+  Eigen::MatrixX3i G(keep.size(), 3);
+  for (size_t i = 0; i < keep.size(); ++i) G.row(i) = F.row(keep[i]);
+  const TriMesh mesh = mesh_from_soup(V, G);
+  ASSERT_LT(mesh.n_faces(), full.n_faces());
+  NormalFilterOptions o;
+  o.sigma = 0.2;
+  const auto [exact, charts] = exact_and_charts(mesh, o);
+  EXPECT_GT(charts.mean_cluster_faces, 20);
+  EXPECT_LT(max_angle_between(exact.normals, charts.normals), 1e-5) << "degrees";
+}
+
 TEST(FilterNormals, ClusteredChartsStayCloseToExactBallsOnANoisySphere) {
   TriMesh mesh = test::make_icosphere(5, 1.0);
   test::displace_randomly(mesh, 0.01, 5);
