@@ -26,7 +26,7 @@
 //!     pay there.
 //!   - Identical to the per-face method on developable surfaces (tested: 1e-5° on a cylinder).
 //!   - Against it, measured on the scans at s = 1% and 3% (docs/RESULTS.md), the angle between
-//!     the two n̂ is 0.005–0.05° mean and 0.04–0.24° at the 95th percentile. It reaches a few
+//!     the two n̂ is 0.005–0.05° mean and at most 0.24° at the 95th percentile. It reaches a few
 //!     degrees at most, on faces whose normal the filter turns by 15–30°.
 //!
 //! Diffusion: backward-Euler heat flow of the three coordinates of the face normal field,
