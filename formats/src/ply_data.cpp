@@ -66,22 +66,25 @@ double decode(const char* p, PlyType t, bool swap) {
   return 0;
 }
 
+// Writes at the cursor of a buffer sized beforehand (a fixed-size memcpy the compiler inlines;
+// appending to a std::string value by value cost a library call per value).
 template <typename T>
-void store(std::string& out, double v) {
+void store(char*& cursor, double v) {
   const T x = static_cast<T>(v);
-  out.append(reinterpret_cast<const char*>(&x), sizeof(T));
+  std::memcpy(cursor, &x, sizeof(T));
+  cursor += sizeof(T);
 }
 
-void encode(std::string& out, double v, PlyType t) {
+void encode(char*& cursor, double v, PlyType t) {
   switch (t) {
-    case PlyType::Int8: store<int8_t>(out, v); break;
-    case PlyType::UInt8: store<uint8_t>(out, v); break;
-    case PlyType::Int16: store<int16_t>(out, v); break;
-    case PlyType::UInt16: store<uint16_t>(out, v); break;
-    case PlyType::Int32: store<int32_t>(out, v); break;
-    case PlyType::UInt32: store<uint32_t>(out, v); break;
-    case PlyType::Float32: store<float>(out, v); break;
-    case PlyType::Float64: store<double>(out, v); break;
+    case PlyType::Int8: store<int8_t>(cursor, v); break;
+    case PlyType::UInt8: store<uint8_t>(cursor, v); break;
+    case PlyType::Int16: store<int16_t>(cursor, v); break;
+    case PlyType::UInt16: store<uint16_t>(cursor, v); break;
+    case PlyType::Int32: store<int32_t>(cursor, v); break;
+    case PlyType::UInt32: store<uint32_t>(cursor, v); break;
+    case PlyType::Float32: store<float>(cursor, v); break;
+    case PlyType::Float64: store<double>(cursor, v); break;
   }
 }
 
@@ -284,11 +287,19 @@ std::string serialize_ply(const PlyData& data, bool ascii) {
       }
     return out + b.str();
   }
+  size_t body = 0;
+  for (const auto& e : data.elements)
+    for (const auto& p : e.properties)
+      body += e.count * ((p.is_list ? type_size(p.count_type) : 0) +
+                         static_cast<size_t>(p.values.cols()) * type_size(p.type));
+  const size_t head = out.size();
+  out.resize(head + body);
+  char* cursor = &out[0] + head;
   for (const auto& e : data.elements)
     for (size_t i = 0; i < e.count; ++i)
       for (const auto& p : e.properties) {
-        if (p.is_list) encode(out, double(p.values.cols()), p.count_type);
-        for (Eigen::Index k = 0; k < p.values.cols(); ++k) encode(out, p.values(Eigen::Index(i), k), p.type);
+        if (p.is_list) encode(cursor, double(p.values.cols()), p.count_type);
+        for (Eigen::Index k = 0; k < p.values.cols(); ++k) encode(cursor, p.values(Eigen::Index(i), k), p.type);
       }
   return out;
 }

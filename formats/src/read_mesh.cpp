@@ -1,6 +1,7 @@
 // read_polygon_soup(): load the file, pick the parser (extension, else content), and
 // read_mesh() = parse + validate.
 #include "lq/formats/read_mesh.h"
+#include "lq/formats/stage_io.h"
 
 #include <cctype>
 #include <cerrno>
@@ -61,22 +62,6 @@ MeshFormat sniff_format(std::string_view d) {
 
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw IoError(IoError::Kind::Read, path, "cannot read: is a directory");
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw IoError(IoError::Kind::Read, path, std::string("cannot open: ") + std::strerror(errno));
-  std::string data;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec) data.reserve(static_cast<std::size_t>(size));
-  char buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) data.append(buf, n);
-  if (std::ferror(f.get()))
-    throw IoError(IoError::Kind::Read, path, std::string("cannot read: ") + std::strerror(errno));
-  return data;
-}
 
 }  // namespace
 

@@ -2,10 +2,12 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "lq/formats/atomic_file.h"
@@ -53,13 +55,21 @@ void write_stage(const std::string& ply_path, const StageFile& file, nlohmann::j
 
 std::string read_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(IoError::Kind::Read, path, "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(IoError::Kind::Read, path, std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(IoError::Kind::Read, path, "read error");
-  return ss.str();
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError(IoError::Kind::Read, path, "cannot read: is a directory");
+  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw IoError(IoError::Kind::Read, path, std::string("cannot open: ") + std::strerror(errno));
+  // One buffer of the file's size, filled in place (a stringstream would copy it twice).
+  std::string data;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) data.resize(static_cast<std::size_t>(size));
+  std::size_t filled = std::fread(data.data(), 1, data.size(), f.get());
+  data.resize(filled);
+  char buf[1 << 16];  // a file that grew meanwhile, or one whose size is unknown (a pipe)
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) data.append(buf, n);
+  if (std::ferror(f.get()))
+    throw IoError(IoError::Kind::Read, path, std::string("cannot read: ") + std::strerror(errno));
+  return data;
 }
 
 LoadedStage read_stage(const std::string& ply_path, const std::string& schema_name, int major, const WarningSink& warn) {
