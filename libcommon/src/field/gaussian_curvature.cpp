@@ -41,18 +41,8 @@ Eigen::VectorXd gaussian_curvature(const TriMesh& mesh, const Eigen::MatrixX3d& 
       // the normals are barely filtered there) may wind around -c. Its area is right modulo 2 pi
       // (the holonomy); the multiple is the one nearest the angle defect measured in the
       // filtered planes, which is the exact answer for unfiltered normals.
-      const Eigen::Vector3d p = to_eigen(mesh.point(v));
-      double angles = 0;
-      for (size_t k = 0; k < m; ++k) {
-        const HalfedgeHandle h = fan.out[k];
-        const Eigen::Vector3d nk = n(k);
-        Eigen::Vector3d a = to_eigen(mesh.point(mesh.to_vertex_handle(h))) - p;
-        Eigen::Vector3d b = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)))) - p;
-        a -= nk.dot(a) * nk;
-        b -= nk.dot(b) * nk;
-        angles += std::atan2(a.cross(b).norm(), a.dot(b));
-      }
-      const double reference = (fan.boundary ? M_PI : 2 * M_PI) - angles;
+      const double reference =
+          (fan.boundary ? M_PI : 2 * M_PI) - detail::fan_angle_in_planes(mesh, normals, fan);
       area += 2 * M_PI * std::round((reference - area) / (2 * M_PI));
     }
     K[v.idx()] = area;

@@ -35,6 +35,21 @@ VertexFan vertex_fan(const TriMesh& mesh, VertexHandle v) {
   return fan;
 }
 
+double fan_angle_in_planes(const TriMesh& mesh, const Eigen::MatrixX3d& normals, const VertexFan& fan) {
+  if (fan.out.empty()) return 0;
+  const Eigen::Vector3d p = to_eigen(mesh.point(mesh.from_vertex_handle(fan.out.front())));
+  double angles = 0;
+  for (HalfedgeHandle h : fan.out) {
+    const Eigen::Vector3d n = normals.row(mesh.face_handle(h).idx()).transpose();
+    Eigen::Vector3d a = to_eigen(mesh.point(mesh.to_vertex_handle(h))) - p;
+    Eigen::Vector3d b = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)))) - p;
+    a -= n.dot(a) * n;
+    b -= n.dot(b) * n;
+    angles += std::atan2(a.cross(b).norm(), a.dot(b));
+  }
+  return angles;
+}
+
 double boundary_turn(const TriMesh& mesh, const Eigen::MatrixX3d& normals, const VertexFan& fan) {
   auto normals_of_face = [&](HalfedgeHandle h) -> Eigen::Vector3d {
     return normals.row(mesh.face_handle(h).idx()).transpose();
@@ -53,16 +68,7 @@ double boundary_turn(const TriMesh& mesh, const Eigen::MatrixX3d& normals, const
   // psi is only known modulo 2 pi; a boundary fan can open wider than 2 pi (wavy scan borders,
   // split non-manifold vertices). Take the branch nearest pi minus the fan's corner angles measured
   // in the filtered planes, which is exact with unfiltered normals.
-  double angles = 0;
-  for (HalfedgeHandle h : fan.out) {
-    const Eigen::Vector3d n = normals_of_face(h);
-    Eigen::Vector3d a = to_eigen(mesh.point(mesh.to_vertex_handle(h))) - pv;
-    Eigen::Vector3d b = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)))) - pv;
-    a -= n.dot(a) * n;
-    b -= n.dot(b) * n;
-    angles += std::atan2(a.cross(b).norm(), a.dot(b));
-  }
-  const double reference = M_PI - angles;
+  const double reference = M_PI - fan_angle_in_planes(mesh, normals, fan);
   return psi + 2 * M_PI * std::round((reference - psi) / (2 * M_PI));
 }
 

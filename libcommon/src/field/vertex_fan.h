@@ -26,6 +26,11 @@ VertexFan vertex_fan(const TriMesh& mesh, VertexHandle v);
 // into face(g): +x_e if g is halfedge 1 of its edge, -x_e if it is halfedge 0.
 inline double ccw_sign(HalfedgeHandle g) { return (g.idx() & 1) ? 1.0 : -1.0; }
 
+// The sum of the fan's corner angles at its vertex, each measured in the filtered plane of its face
+// (the corner's two edges projected along that face's normal). With unfiltered normals: the fan
+// angle (2 pi minus the angle defect at interior vertices).
+double fan_angle_in_planes(const TriMesh& mesh, const Eigen::MatrixX3d& normals, const VertexFan& fan);
+
 // Boundary vertices only: the turn psi from T(ê_b) to -ê_a about n̂_{f_0}, where ê_a and ê_b are
 // the two boundary edges leaving v projected into the filtered planes of f_0 and f_{m-1}, and T the
 // transport from f_{m-1} to f_0, on the branch nearest pi minus the fan's corner angles measured

@@ -144,6 +144,19 @@ bool disk_meets_an_edge(const double p[3][2], const double d2[3], double r2) {
 
 }  // namespace
 
+bool charts_pay(const Eigen::VectorXd& area, const Eigen::VectorXd& sigma, double radius_factor) {
+  // Small balls (a few dozen faces) gain nothing from sharing charts: one ball per face is as fast.
+  double mean_r2 = 0;
+  int active = 0;
+  for (Eigen::Index f = 0; f < sigma.size(); ++f)
+    if (sigma[f] > 0) {
+      mean_r2 += radius_factor * radius_factor * sigma[f] * sigma[f];
+      ++active;
+    }
+  return active > 0 && area.size() > 0 &&
+         M_PI * (mean_r2 / active) >= kMinBallFaces * (area.sum() / area.size());
+}
+
 GaussianSums clustered_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
                                      const Eigen::VectorXd& sigma, double radius_factor,
                                      double cluster_fraction, int threads,
@@ -159,18 +172,6 @@ GaussianSums clustered_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d
     sig[i] = sigma[order[i]];
     radius[i] = radius_factor * sig[i];
   }
-  // Small balls (a few dozen faces) gain nothing from sharing charts: one ball per face is as fast.
-  double mean_area = 0, mean_r2 = 0;
-  int active = 0;
-  for (int i = 0; i < nf; ++i) {
-    mean_area += d.cold[i].area;
-    if (radius[i] > 0) {
-      mean_r2 += radius[i] * radius[i];
-      ++active;
-    }
-  }
-  if (active == 0 || M_PI * (mean_r2 / active) < kMinBallFaces * (mean_area / nf))
-    return exact_gaussian_sums(mesh, N, sigma, radius_factor, threads, progress);
   const SourceClusters clusters = cluster_sources(d, radius, cluster_fraction, threads);
 
   std::vector<double> out(3 * static_cast<size_t>(nf), 0.0);  // local order

@@ -102,7 +102,7 @@ NormalFilterResult filter_normals(const TriMesh& mesh, const NormalFilterOptions
     S = N;
   } else if (options.method == NormalFilterOptions::Method::Gaussian) {
     const detail::GaussianSums g =
-        options.cluster_radius > 0
+        options.cluster_radius > 0 && detail::charts_pay(A, sigma, options.radius_factor)
             ? detail::clustered_gaussian_sums(mesh, N, sigma, options.radius_factor,
                                               options.cluster_radius, threads, progress)
             : detail::exact_gaussian_sums(mesh, N, sigma, options.radius_factor, threads, progress);

@@ -37,6 +37,10 @@ GaussianSums exact_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
                                  const Eigen::VectorXd& sigma, double radius_factor, int threads,
                                  const Progress& progress);
 
+// Whether the average ball (π r² over the mean face area; area: #F face areas) is large enough for
+// shared charts to beat one ball per face.
+bool charts_pay(const Eigen::VectorXd& area, const Eigen::VectorXd& sigma, double radius_factor);
+
 // cluster_fraction: clusters reach at most cluster_fraction · r of their seed (> 0).
 GaussianSums clustered_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d& N,
                                      const Eigen::VectorXd& sigma, double radius_factor,
