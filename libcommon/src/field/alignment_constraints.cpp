@@ -45,6 +45,7 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
     out.feature_edge = options.feature_edges.empty()
                            ? sharp_edges(mesh, options.feature_angle_deg)
                            : edges_from_vertex_pairs(mesh, options.feature_edges);
+    out.spurs = drop_feature_spurs(mesh, out.feature_edge);
   } else if (!options.feature_edges.empty()) {
     edges_from_vertex_pairs(mesh, options.feature_edges);  // still validate what the user gave
   }

@@ -98,6 +98,9 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
   st.curvature_faces = align.curvature_faces;
   st.constrained_faces = align.boundary_faces + align.feature_faces + align.curvature_faces;
   for (char c : align.feature_edge) st.feature_edges += c ? 1 : 0;
+  st.feature_spurs = align.spurs.spurs;
+  st.feature_spur_edges = align.spurs.edges_dropped;
+  st.feature_wedges_left = align.spurs.wedges_left;
   st.seconds_alignment = since(t);
 
   t = Clock::now();

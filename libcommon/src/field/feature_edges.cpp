@@ -71,3 +71,97 @@ Eigen::VectorXd distance_to_edges(const TriMesh& mesh, const std::vector<char>& 
 }
 
 }  // namespace lq
+
+namespace lq {
+namespace {
+
+int feature_degree(const TriMesh& mesh, const std::vector<char>& flags, VertexHandle v) {
+  int d = 0;
+  for (auto h : mesh.voh_range(v)) d += flags[mesh.edge_handle(h).idx()];
+  return d;
+}
+
+// The feature edges walked from v along h through vertices of feature degree 2, their length and
+// whether the walk ends at a free end (feature degree 1).
+struct Branch {
+  std::vector<int> edges;
+  double length = 0;
+  bool dangling = false;
+};
+
+Branch walk_branch(const TriMesh& mesh, const std::vector<char>& flags, HalfedgeHandle h) {
+  Branch b;
+  const VertexHandle start = mesh.from_vertex_handle(h);
+  while (true) {
+    b.edges.push_back(mesh.edge_handle(h).idx());
+    b.length += mesh.calc_edge_length(h);
+    const VertexHandle w = mesh.to_vertex_handle(h);
+    const int d = feature_degree(mesh, flags, w);
+    if (w == start || d != 2) {
+      b.dangling = d == 1;
+      return b;
+    }
+    HalfedgeHandle next;
+    for (auto o : mesh.voh_range(w))
+      if (flags[mesh.edge_handle(o).idx()] && mesh.edge_handle(o) != mesh.edge_handle(h)) next = o;
+    h = next;
+  }
+}
+
+// The interior angle of face(h) at from_vertex(h).
+double corner_angle(const TriMesh& mesh, HalfedgeHandle h) {
+  const auto p = mesh.point(mesh.from_vertex_handle(h));
+  const auto a = mesh.point(mesh.to_vertex_handle(h)) - p;
+  const auto b = mesh.point(mesh.from_vertex_handle(mesh.prev_halfedge_handle(h))) - p;
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+// One pass: drop the shorter dangling branch of every acute wedge found; returns the spurs dropped.
+int drop_pass(const TriMesh& mesh, std::vector<char>& flags, double min_sector, FeatureSpurs& out) {
+  int dropped = 0;
+  out.wedges_left = 0;
+  for (auto v : mesh.vertices()) {
+    if (mesh.is_boundary(v) || feature_degree(mesh, flags, v) < 2) continue;
+    // Outgoing halfedges in fan order; the sector after a feature halfedge runs to the next one.
+    std::vector<HalfedgeHandle> fan;
+    for (auto h : mesh.voh_ccw_range(v)) fan.push_back(h);
+    std::vector<std::pair<HalfedgeHandle, double>> sectors;  // (feature halfedge, angle after it)
+    for (HalfedgeHandle h : fan) {
+      if (flags[mesh.edge_handle(h).idx()]) sectors.push_back({h, 0.0});
+      if (!sectors.empty()) sectors.back().second += corner_angle(mesh, h);
+    }
+    for (HalfedgeHandle h : fan) {  // the fan before the first feature halfedge closes the last sector
+      if (flags[mesh.edge_handle(h).idx()]) break;
+      sectors.back().second += corner_angle(mesh, h);
+    }
+    for (size_t k = 0; k < sectors.size(); ++k) {
+      if (!(sectors[k].second < min_sector)) continue;
+      const HalfedgeHandle ha = sectors[k].first, hb = sectors[(k + 1) % sectors.size()].first;
+      if (!flags[mesh.edge_handle(ha).idx()] || !flags[mesh.edge_handle(hb).idx()]) continue;
+      const Branch a = walk_branch(mesh, flags, ha), b = walk_branch(mesh, flags, hb);
+      const Branch* drop = nullptr;
+      if (a.dangling && (!b.dangling || a.length <= b.length)) drop = &a;
+      else if (b.dangling) drop = &b;
+      if (!drop) { ++out.wedges_left; continue; }
+      for (int e : drop->edges) flags[e] = 0;
+      out.edges_dropped += static_cast<int>(drop->edges.size());
+      ++out.spurs;
+      ++dropped;
+      break;  // the fan's sectors changed
+    }
+  }
+  return dropped;
+}
+
+}  // namespace
+
+FeatureSpurs drop_feature_spurs(const TriMesh& mesh, std::vector<char>& flags, double min_sector_deg) {
+  if (!(min_sector_deg > 0 && min_sector_deg <= 90))
+    throw InputError("feature wedge angle must be in (0, 90] degrees, got " + std::to_string(min_sector_deg));
+  FeatureSpurs out;
+  const double min_sector = min_sector_deg * M_PI / 180.0;
+  for (size_t pass = 0; pass < mesh.n_edges() && drop_pass(mesh, flags, min_sector, out) > 0; ++pass) {}
+  return out;
+}
+
+}  // namespace lq

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "lq/field/feature_edges.h"
 #include "lq/mesh/mesh_types.h"
 #include "lq/util/progress.h"
 
@@ -54,6 +55,7 @@ struct AlignmentConstraints {
   int boundary_faces = 0;         //!< faces constrained by a boundary edge
   int feature_faces = 0;          //!< faces constrained by a feature edge
   int curvature_faces = 0;        //!< faces constrained by the curvature
+  FeatureSpurs spurs;             //!< feature branches dropped before use (feature_edges.h)
 };
 
 //! \brief Build the constraints. A face on several boundary/feature edges follows the longest of

@@ -81,6 +81,9 @@ struct FieldStats {
   int cones_below_spacing = 0;   //!< cones with another cone closer than the spacing (s when off)  //!< largest distance of an unrounded index from a quarter
   int constrained_faces = 0, boundary_faces = 0, feature_faces = 0, curvature_faces = 0;
   int feature_edges = 0;        //!< feature edges used for alignment
+  //! Dangling feature branches dropped at acute wedges, their edges, and the acute wedges left
+  //! between branches that end at junctions (drop_feature_spurs, feature_edges.h).
+  int feature_spurs = 0, feature_spur_edges = 0, feature_wedges_left = 0;
   int integer_variables = 0;    //!< MIQ period jumps left to the solver (0 for smoothest)
   int fixed_jumps = 0;          //!< MIQ jumps fixed between constrained faces
   int rounding_steps = 0;       //!< MIQ greedy steps

@@ -26,6 +26,25 @@ std::vector<char> sharp_edges(const TriMesh& mesh, double feature_angle_deg);
 std::vector<char> edges_from_vertex_pairs(const TriMesh& mesh,
                                           const std::vector<std::array<int, 2>>& pairs);
 
+//! \brief Figures of drop_feature_spurs.
+struct FeatureSpurs {
+  int spurs = 0;          //!< dangling branches dropped
+  int edges_dropped = 0;  //!< their edges
+  int wedges_left = 0;    //!< acute wedges between two branches that both end at junctions (kept)
+};
+
+//! \brief Drop the feature branches that no integer-grid map can follow: where two feature edges
+//! meet at an interior vertex with a surface sector between them narrower than min_sector_deg, the
+//! two branches would be iso-lines of one coordinate through one point, so the map must close the
+//! wedge to 0 degrees (a fold) or open it to 90 (a cone the field does not have). Such a wedge is
+//! what the dihedral test leaves where a crease fades out and the detected edges turn back along
+//! a neighbouring crease. Of the two branches (the feature edges walked from the vertex through
+//! vertices of feature degree 2), the shorter one that ends at a free end (feature degree 1) is
+//! unflagged; a wedge between two branches ending at junctions is a corner of the part and stays.
+//! Repeated until no droppable wedge is left.
+//! \param[in,out] flags #E feature flags. \param[in] min_sector_deg degrees, in (0, 90].
+FeatureSpurs drop_feature_spurs(const TriMesh& mesh, std::vector<char>& flags, double min_sector_deg = 45.0);
+
 //! \brief Distance from every vertex to the nearest flagged edge along mesh edges (Dijkstra from the
 //! flagged edges' vertices), model units; vertices farther than reach get +infinity.
 //! \param[in] flags #E. \param[in] reach model units, >= 0.
