@@ -35,23 +35,38 @@ lq::test::CommandResult normals_and_field(const std::string& mesh, const std::st
   return run_command(tool_path("lq-field") + " -q " + out + ".normals.ply -o " + out + ".field.ply " + field_flags);
 }
 
-TEST(FieldTool, FandiskKeepsAllButItsConflictingFeatureEdges) {
+TEST(FieldTool, FandiskKeepsAllButItsConflictingFeatureEdgesAndItsMapIsClean) {
   const std::string mesh = lq::test::shared_data("fandisk.off");
   ASSERT_TRUE(fs::exists(mesh)) << mesh << " is missing: the shared data must be present";
   const std::string dir = lq::test::temp_dir("field-fandisk");
   auto r = normals_and_field(mesh, dir + "/fandisk", "--relative-edge-length 0.02", "--alignment features");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const int given = lq::test::read_json(dir + "/fandisk.field.json")["stats"]["feature_edges"];
-  EXPECT_GE(given, 696);
+  const nlohmann::json field = lq::test::read_json(dir + "/fandisk.field.json")["stats"];
+  const int given = field["feature_edges"];
+  // 697 sharp edges; the one branch that turns back where a crease fades (a wedge no map can follow)
+  // is dropped before the field aligns to it.
+  EXPECT_EQ(field["feature_spurs_dropped"], 1);
+  EXPECT_GE(given + field["feature_spur_edges_dropped"].get<int>(), 696);
+  EXPECT_GE(given, 680);
   r = run_command(tool_path("lq-param") + " -q " + dir + "/fandisk.field.ply -o " + dir + "/fandisk.param.ply");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json param = lq::test::read_json(dir + "/fandisk.param.json");
   EXPECT_EQ(param["stats"]["feature_edges_given"], given);
   const int kept = param["stats"]["feature_edges_kept"];
-  EXPECT_GE(kept, 696) << "only the conflicting edges may go: " << param["warnings"].dump();
+  EXPECT_GE(kept, given - 1) << "only the conflicting edges may go: " << param["warnings"].dump();
   int dropped = 0;
   for (const auto& w : param["warnings"]) dropped += w.get<std::string>().find("dropped") != std::string::npos;
   EXPECT_EQ(dropped, given - kept) << "each dropped edge is named with its reason: " << param["warnings"].dump();
+  // The feature-aligned map folds less than 1% of the faces (the spur folded 1.1% of them).
+  const int faces = 14454;
+  EXPECT_LT(param["stats"]["repair_flipped_other_before"].get<int>(), faces / 100) << "unintended flips of the rounded map";
+  EXPECT_LT(param["stats"]["flipped_other"].get<int>(), faces / 100);
+  r = run_command(tool_path("lq-extract") + " -q " + dir + "/fandisk.param.ply -o " + dir + "/fandisk.quads.obj");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json quads = lq::test::read_json(dir + "/fandisk.quads.json")["stats"];
+  EXPECT_EQ(quads["genus_output"], 0);
+  EXPECT_EQ(quads["manifold"], true);
+  EXPECT_EQ(quads["boundary_edges"], 0) << "no face dropped: the features did not fold the map";
 }
 
 TEST(FieldTool, CubeCornersAreFarApartAndTheResultIsClean) {
