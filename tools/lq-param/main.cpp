@@ -78,8 +78,9 @@ int main(int argc, char** argv) {
                "orientation, with the integers fixed): write the rounded map as it is");
   app.add_option("--round-per-step", per_step, "Integer variables rounded per greedy step (default 1)");
   app.add_flag("--separate-cones", separate_cones,
-               "Keep nearby singular vertices off one integer point while rounding (experimental: it "
-               "avoids the collisions but folds more faces elsewhere)");
+               "Keep nearby singular vertices off one integer point while rounding (each such pair's "
+               "last integers rounded jointly to the cheapest point apart; experimental: it avoids "
+               "most collisions, but the repair does not always recover the folds it adds)");
   app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
   cli::add_common_flags(app, ctx);
 
@@ -180,7 +181,7 @@ int main(int argc, char** argv) {
                      {"stiffening_done", stats.stiffening_done}, {"degenerate", stats.degenerate},
                      {"degenerate_faces", stats.degenerate_faces}, {"pinned_variables", stats.pinned_variables},
                      {"nearby_cone_pairs", stats.nearby_cone_pairs}, {"cones_on_one_point", stats.cones_on_one_point},
-                     {"cone_rejections", stats.cone_rejections}, {"warnings", stats.warnings},
+                     {"cone_rejections", stats.cone_rejections}, {"cones_kept_apart", stats.cones_kept_apart}, {"warnings", stats.warnings},
                      {"seconds_setup", stats.seconds_setup}, {"seconds_solve", stats.seconds_solve},
                      {"seconds", stats.seconds},
                      {"repair_accepted", stats.repair.accepted}, {"repair_bad_before", stats.repair.bad_before},

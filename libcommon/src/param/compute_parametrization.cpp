@@ -287,6 +287,7 @@ Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& f
   st.nearby_cone_pairs = int(cone_pairs.size());
   st.cones_on_one_point = cones_on_one_point(cone_pairs, res.x);
   st.cone_rejections = res.check_rejections;
+  st.cones_kept_apart = res.apart_fixed;
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   st.seconds_solve = seconds_solve;
   st.seconds_setup = st.seconds - seconds_solve;

@@ -65,8 +65,10 @@ std::vector<std::pair<int, int>> nearby_cone_copies(const TriMesh& mesh, const C
 RoundingCheck cone_separation_check(const std::vector<std::pair<int, int>>& pairs) {
   RoundingCheck check;
   // Forms 2k, 2k+1: u_a − u_b and v_a − v_b of pair k (decided before the positions are).
-  for (const auto& [a, b] : pairs)
+  for (const auto& [a, b] : pairs) {
+    check.apart.emplace_back(int(check.watched.size()), int(check.watched.size()) + 1);
     for (int axis = 0; axis < 2; ++axis) check.watched.push_back({{2 * a + axis, 1.0}, {2 * b + axis, -1.0}});
+  }
   if (pairs.empty()) return check;
   check.violations = [](const std::vector<double>& d) {
     int n = 0;

@@ -9,6 +9,7 @@
 
 #include "lq/solver/constraint_elimination.h"
 #include "lq/util/errors.h"
+#include "apart_rounding.h"
 #include "pinned_system.h"
 #include "rounding_guard.h"
 
@@ -138,6 +139,13 @@ class DenseConditioning {
       : S_(std::move(sigma)), U_(S_.rows(), kBlock), var_(S_.diagonal()) {}
 
   double variance(int p) const { return var_[p]; }
+
+  //! The current covariance of positions p and q.
+  double covariance(int p, int q) const {
+    double c = S_(q, p);
+    if (pending_ > 0) c -= U_.row(q).head(pending_).dot(U_.row(p).head(pending_));
+    return c;
+  }
 
   void fix(int p, double target, Eigen::VectorXd& y) {
     const Eigen::Index k = S_.rows();
@@ -368,7 +376,23 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
     std::vector<std::pair<double, int>> order;
     std::vector<std::pair<int, double>> targets;
     int r = k;
+    auto fix_position = [&](int p, double target) {
+      guard.fix(remaining[p], target);
+      dc.fix(p, target, yr);
+      done[p] = 1;
+      y[remaining[p]] = target;
+      sys.fix(remaining[p], target);
+      --r;
+      --left;
+    };
+    double scale = 0;
+    for (int p = 0; p < k; ++p) scale = std::max(scale, dc.variance(p));
+    detail::ApartRounding apart(guard, remaining, nr, scale);
+    const detail::DenseView view{[&](int p) { return dc.variance(p); },
+                                 [&](int p, int q) { return dc.covariance(p, q); }, fix_position};
     while (r > 0) {
+      res.apart_fixed += apart.separate(view, yr);
+      if (r == 0) break;
       order.clear();
       for (int p = 0; p < k; ++p) {
         if (done[p]) continue;
@@ -384,17 +408,12 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
       targets.clear();
       for (int t = 0; t < want; ++t) {
         const int p = order[t].second;
-        targets.emplace_back(p, guard.choose(remaining[p], yr[p]));
+        // A variable the fixed ones determine has no other candidate: moving it would break
+        // the relation the conditioning holds it to.
+        targets.emplace_back(p, apart.determined(view, p) ? std::round(yr[p]) : guard.choose(remaining[p], yr[p]));
         guard.fix(remaining[p], targets.back().second);
       }
-      for (const auto& [p, target] : targets) {
-        dc.fix(p, target, yr);
-        done[p] = 1;
-        y[remaining[p]] = target;
-        sys.fix(remaining[p], target);
-        --r;
-        --left;
-      }
+      for (const auto& [p, target] : targets) fix_position(p, target);
       ++res.rounding_steps;
       ++res.dense_steps;
       tick();

@@ -17,6 +17,11 @@ RoundingGuard::RoundingGuard(const RoundingCheck& check, const Eigen::SparseMatr
   fixed_.assign(nr, 0);
   if (!active_) return;
   const size_t m = check.watched.size();
+  terms_.resize(m);
+  for (const auto& [k, l] : check.apart)
+    if (k < 0 || l < 0 || size_t(k) >= m || size_t(l) >= m)
+      throw InputError("mixed-integer options: apart pair (" + std::to_string(k) + ", " +
+                       std::to_string(l) + ") names a form that is not watched");
   const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = P;
   open_.assign(m, 0);
   partial_.assign(m, 0.0);
@@ -39,6 +44,7 @@ RoundingGuard::RoundingGuard(const RoundingCheck& check, const Eigen::SparseMatr
     for (const auto& [j, c] : coef)
       if (std::abs(c) > 1e-12 * scale) {
         dependents_[j].emplace_back(static_cast<int>(k), c);
+        terms_[k].emplace_back(j, c);
         ++open_[k];
       }
     if (open_[k] == 0) value_[k] = partial_[k];
@@ -85,6 +91,13 @@ void RoundingGuard::fix(int j, double v) {
     partial_[k] += c * v;
     if (--open_[k] == 0) scratch_[k] = value_[k] = partial_[k];
   }
+}
+
+double RoundingGuard::open_form(int k, std::vector<std::pair<int, double>>& terms) const {
+  terms.clear();
+  for (const auto& [j, c] : terms_[k])
+    if (!fixed_[j]) terms.emplace_back(j, c);
+  return partial_[k];
 }
 
 int RoundingGuard::violations() const { return active_ ? check_.violations(value_) : 0; }

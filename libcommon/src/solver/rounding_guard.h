@@ -30,6 +30,15 @@ class RoundingGuard {
   //! Record that reduced variable j is fixed to v.
   void fix(int j, double v);
 
+  //! The pairs of forms to round jointly (RoundingCheck::apart).
+  const std::vector<std::pair<int, int>>& apart() const { return check_.apart; }
+  //! Form k as constant + Σ c · y_j over the reduced variables j not fixed yet: the constant is
+  //! returned, the terms replace `terms`.
+  double open_form(int k, std::vector<std::pair<int, double>>& terms) const;
+
+  //! Violations the check would count with reduced variable j fixed to v (the others as now).
+  int violations_with(int j, double v) { return active_ ? count_with(j, v) : 0; }
+
   int rejections() const { return rejections_; }
   //! Violations the check counts for the current state.
   int violations() const;
@@ -45,6 +54,7 @@ class RoundingGuard {
   std::vector<double> value_;    // per watched k: the value once open_ is 0, NaN before
   std::vector<double> scratch_;  // value_ with one candidate applied (equal to value_ between calls)
   std::vector<char> fixed_;
+  std::vector<std::vector<std::pair<int, double>>> terms_;  // per form k: (reduced j, coefficient)
   int rejections_ = 0;
 };
 

@@ -69,10 +69,11 @@ TEST(ConeSeparation, TwoPlantedConesCloserThanOneGridUnitNeverShareAPoint) {
   EXPECT_EQ(plain.nearby_cone_pairs, 1) << "counted with the check off too";
   EXPECT_EQ(plain.cones_on_one_point, 1);
   EXPECT_EQ(plain.cone_rejections, 0) << "the check is off";
+  EXPECT_EQ(plain.cones_kept_apart, 0);
   EXPECT_EQ(d_plain.cwiseAbs().sum(), 0) << "plain rounding puts both cones on (0,0)";
   EXPECT_EQ(checked.nearby_cone_pairs, 1);
   EXPECT_EQ(checked.cones_on_one_point, 0);
-  EXPECT_GE(checked.cone_rejections, 1);
+  EXPECT_EQ(checked.cones_kept_apart, 1) << "the pair's last integers are rounded jointly";
   EXPECT_EQ(d_checked.cwiseAbs().sum(), 1) << "the second cone takes the neighbouring point, one unit away";
   EXPECT_TRUE(is_seamless(t.mesh, t.field, pc, 1e-9));
 }
@@ -105,6 +106,7 @@ TEST(ConeSeparation, CheckCountsOnlyDecidedCoincidentPairs) {
   EXPECT_EQ(check.violations({0, 0, 0, 0}), 2);
   EXPECT_EQ(check.violations({0, nan, 0, 0}), 1) << "pair 0 is undecided";
   EXPECT_EQ(check.violations({0.4, -0.4, 0, 0.6}), 1);
+  EXPECT_EQ(check.apart, (std::vector<std::pair<int, int>>{{0, 1}, {2, 3}})) << "u and v of each pair";
   EXPECT_FALSE(cone_separation_check({}).active());
 }
 

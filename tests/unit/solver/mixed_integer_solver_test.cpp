@@ -750,6 +750,68 @@ TEST(MixedIntegerRoundingCheck, ADifferenceOfVariablesThatMoveTogetherIsDecidedF
   EXPECT_EQ(r.x[1], 2.0);
 }
 
+// Two points P = (x0, x1), Q = (x2, x3), each coordinate integer with energy h_i/2 (x_i − c_i)².
+MixedIntegerProblem two_points(const std::vector<double>& c, const std::vector<double>& h) {
+  MixedIntegerProblem p = separable_integers(c);
+  std::vector<Trip> t;
+  for (int i = 0; i < 4; ++i) {
+    t.emplace_back(i, i, h[i]);
+    p.g[i] = h[i] * c[i];
+  }
+  p.H = make(4, 4, t);
+  return p;
+}
+
+lq::RoundingCheck keep_points_apart() {
+  lq::RoundingCheck check;
+  check.watched = {{{0, 1.0}, {2, -1.0}}, {{1, 1.0}, {3, -1.0}}};  // u_P − u_Q, v_P − v_Q
+  check.apart = {{0, 1}};
+  check.violations = [](const std::vector<double>& d) { return std::abs(d[0]) < 0.5 && std::abs(d[1]) < 0.5 ? 1 : 0; };
+  return check;
+}
+
+TEST(MixedIntegerRoundingCheck, TwoPointsThatMustStayApartAreRoundedJointlyAtLeastCost) {
+  // Relaxed P = (0.3, 0.1), Q = (0.2, 0.05): plain rounding puts both on (0,0). Q's v is soft
+  // (h = 0.05), so the cheapest assignment that keeps them apart moves it: Q = (0, 1), energy
+  // increase ½(0.09 + 0.01 + 0.04 + 0.05 · 0.95²), against ½(0.49 + …) for P = (1, 0).
+  const MixedIntegerProblem p = two_points({0.3, 0.1, 0.2, 0.05}, {1, 1, 1, 0.05});
+  MixedIntegerOptions plain;
+  const MixedIntegerResult a = lq::solve_mixed_integer(p, plain);
+  EXPECT_EQ(a.x, Eigen::Vector4d(0, 0, 0, 0)) << "the plain greedy collides";
+  MixedIntegerOptions o;
+  o.check = keep_points_apart();
+  const MixedIntegerResult r = lq::solve_mixed_integer(p, o);
+  EXPECT_EQ(r.x, Eigen::Vector4d(0, 0, 0, 1));
+  EXPECT_EQ(r.apart_fixed, 1);
+  EXPECT_EQ(r.check_violations, 0);
+  // Brute force over the assignments near the relaxed one: none apart is cheaper.
+  for (int m = 0; m < 81; ++m) {
+    Eigen::Vector4d x;
+    for (int i = 0, k = m; i < 4; ++i, k /= 3) x[i] = k % 3 - 1;
+    if (std::abs(x[0] - x[2]) < 0.5 && std::abs(x[1] - x[3]) < 0.5) continue;
+    EXPECT_GE(0.5 * x.dot(p.H * x) - p.g.dot(x), r.energy - 1e-12) << x.transpose();
+  }
+}
+
+TEST(MixedIntegerRoundingCheck, PointsThatStayApartAnywayAreLeftToThePlainGreedy) {
+  // Relaxed P = (0.3, 0.1), Q = (1.4, 0): their nearest points differ, nothing is taken up.
+  const MixedIntegerProblem p = two_points({0.3, 0.1, 1.4, 0.0}, {1, 1, 1, 1});
+  MixedIntegerOptions o;
+  o.check = keep_points_apart();
+  const MixedIntegerResult r = lq::solve_mixed_integer(p, o);
+  EXPECT_EQ(r.x, Eigen::Vector4d(0, 0, 1, 0));
+  EXPECT_EQ(r.apart_fixed, 0);
+  EXPECT_EQ(r.check_rejections, 0);
+}
+
+TEST(MixedIntegerRoundingCheck, ApartPairsNamingUnwatchedFormsAreInputErrors) {
+  const MixedIntegerProblem p = two_points({0.3, 0.1, 0.2, 0.05}, {1, 1, 1, 1});
+  MixedIntegerOptions o;
+  o.check = keep_points_apart();
+  o.check.apart = {{0, 2}};
+  EXPECT_THROW(lq::solve_mixed_integer(p, o), lq::InputError);
+}
+
 TEST(MixedIntegerRoundingCheck, BadWatchedIndicesAreInputErrors) {
   const MixedIntegerProblem p = separable_integers({0.3, 0.2});
   MixedIntegerOptions o;

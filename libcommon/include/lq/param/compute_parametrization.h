@@ -97,7 +97,8 @@ struct ParamStats {
   int degenerate_faces = 0;      //!< zero-area faces, given the umbrella smoothing (orientation_energy.h)
   int nearby_cone_pairs = 0;     //!< nearby cone copy pairs (cone_separation.h), kept apart if separate_cones
   int cones_on_one_point = 0;    //!< ... of them on one integer point in the result
-  int cone_rejections = 0;       //!< roundings where that check chose the other neighbour
+  int cone_rejections = 0;       //!< single roundings where that check chose another candidate
+  int cones_kept_apart = 0;      //!< pairs whose last integers that check rounded jointly off one point
   //! What the figures above show to be broken (empty when fine), one sentence each.
   std::vector<std::string> warnings;
   double relaxed_energy = 0;     //!< E_orient of the relaxed optimum of the last solve (a lower

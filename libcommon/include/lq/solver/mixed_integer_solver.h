@@ -30,8 +30,11 @@
 //!    Validity (optional, MixedIntegerOptions::check): before a variable that decides a watched
 //!    form is fixed, the candidates in order of energy increase (the nearest integer, the other
 //!    neighbour, then one beyond each) are shown to the check until one counts no violation; the
-//!    first with the fewest violations is taken, the nearest when none does better. Without a check, or when the check never
-//!    prefers the other candidate, the result is exactly the plain greedy one.
+//!    first with the fewest violations is taken, the nearest when none does better; a variable
+//!    the fixed ones determine (no variance left) always takes its nearest. Pairs of forms that
+//!    must not both round to 0 (RoundingCheck::apart) are rounded jointly in the dense phase.
+//!    Without a check, or when the check never prefers another candidate and no apart pair
+//!    comes near (0,0), the result is exactly the plain greedy one.
 //! 4. Back substitution x = P y + q; eliminated integer variables are integral by construction.
 //!
 //! Degenerate cases, by design:
@@ -98,6 +101,13 @@ struct RoundingCheck {
   //! once decided, NaN while it is open or depends on a continuous variable. Must count only
   //! what the decided values show, so that fixing a variable can only add violations.
   std::function<int(const std::vector<double>& value)> violations;
+  //! Pairs (k, l) of watched forms that must not both end within half a unit of 0: the two
+  //! coordinate differences of two points that must not coincide. The dense phase rounds such a
+  //! pair as one decision once its current value rounds to (0,0) while it is open: its other
+  //! integers as the greedy would, then its last one or two jointly to the integers of least
+  //! exact energy increase that keep the points apart (apart_rounding.h). Pairs decided in the
+  //! Gauss-Seidel phase, or over continuous variables, are left to `violations` alone.
+  std::vector<std::pair<int, int>> apart;
 
   bool active() const { return !watched.empty() && bool(violations); }
 };
@@ -157,6 +167,7 @@ struct MixedIntegerResult {
   bool regularized = false;        //!< the reduced system was singular (see file comment)
   int check_rejections = 0;        //!< roundings where the check made the other candidate win
   int check_violations = 0;        //!< violations the check counts in the final assignment
+  int apart_fixed = 0;             //!< RoundingCheck::apart pairs rounded jointly off (0,0)
   double seconds_elimination = 0;  //!< wall time of constraint elimination and reduction
   double seconds_relaxed = 0;      //!< wall time of the relaxed solve
   double seconds_rounding = 0;     //!< wall time of rounding and the final solve
