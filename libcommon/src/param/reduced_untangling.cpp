@@ -116,6 +116,43 @@ ReducedUntangling::ReducedUntangling(const CutMesh& cut, const FaceFrames& frame
   }
   Pl_.resize(Eigen::Index(rows.size()), y0_.size());
   Pl_.setFromTriplets(t.begin(), t.end());
+  build_hessian_scatter();
+}
+
+void ReducedUntangling::build_hessian_scatter() {
+  // Most local coordinates are one reduced variable (coefficient 1); a coordinate eliminated by a
+  // seam or boundary row is a short combination. Each face's 6x6 block then lands on a fixed set
+  // of entries of Pᵀ H P, found once here instead of by a sparse triple product per Newton step.
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> Pr = Pl_;
+  const Eigen::Index n = y0_.size();
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(36 * face_.size() + size_t(n));
+  for (Eigen::Index i = 0; i < n; ++i) t.emplace_back(int(i), int(i), 0.0);
+  for (size_t k = 0; k < face_.size(); ++k)
+    for (int a = 0; a < 6; ++a)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator ia(Pr, local_[k][a]); ia; ++ia)
+        for (int b = 0; b < 6; ++b)
+          for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator ib(Pr, local_[k][b]); ib; ++ib)
+            t.emplace_back(int(ia.col()), int(ib.col()), 0.0);
+  hessian_pattern_.resize(n, n);
+  hessian_pattern_.setFromTriplets(t.begin(), t.end());
+  hessian_pattern_.makeCompressed();
+  const int* outer = hessian_pattern_.outerIndexPtr();
+  const int* inner = hessian_pattern_.innerIndexPtr();
+  const auto position = [&](int row, int col) {
+    return int(std::lower_bound(inner + outer[col], inner + outer[col + 1], row) - inner);
+  };
+  scatter_.clear();
+  scatter_begin_.assign(face_.size() + 1, 0);
+  for (size_t k = 0; k < face_.size(); ++k) {
+    scatter_begin_[k] = scatter_.size();
+    for (int a = 0; a < 6; ++a)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator ia(Pr, local_[k][a]); ia; ++ia)
+        for (int b = 0; b < 6; ++b)
+          for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator ib(Pr, local_[k][b]); ib; ++ib)
+            scatter_.push_back({position(int(ia.col()), int(ib.col())), 6 * a + b, ia.value() * ib.value()});
+  }
+  scatter_begin_[face_.size()] = scatter_.size();
 }
 
 Eigen::Matrix<double, 6, 1> ReducedUntangling::corner_values(const Eigen::VectorXd& xl, size_t k) const {
@@ -145,26 +182,21 @@ double ReducedUntangling::min_det(const Eigen::VectorXd& y) const {
 double ReducedUntangling::assemble(const Eigen::VectorXd& y, double epsilon, double lambda,
                                    Eigen::VectorXd& gradient, Eigen::SparseMatrix<double>& hessian) const {
   const Eigen::VectorXd xl = Pl_ * y + ql_;
-  const Eigen::Index m = xl.size();
-  Eigen::VectorXd gl = Eigen::VectorXd::Zero(m);
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(36 * face_.size());
+  Eigen::VectorXd gl = Eigen::VectorXd::Zero(xl.size());
+  hessian = hessian_pattern_;
+  double* H = hessian.valuePtr();
   double E = 0;
   for (size_t k = 0; k < face_.size(); ++k) {
     Eigen::Vector4d gj;
     Eigen::Matrix4d Hj;
     E += w_[k] * untangling_energy(G_[k] * corner_values(xl, k), lambda, epsilon, gj, Hj);
     const Eigen::Matrix<double, 6, 1> gu = w_[k] * G_[k].transpose() * gj;
-    const Eigen::Matrix<double, 6, 6> Hu = w_[k] * G_[k].transpose() * Hj * G_[k];
-    for (int a = 0; a < 6; ++a) {
-      gl[local_[k][a]] += gu[a];
-      for (int b = 0; b < 6; ++b) t.emplace_back(local_[k][a], local_[k][b], Hu(a, b));
-    }
+    const Eigen::Matrix<double, 6, 6, Eigen::RowMajor> Hu = w_[k] * G_[k].transpose() * Hj * G_[k];
+    for (int a = 0; a < 6; ++a) gl[local_[k][a]] += gu[a];
+    for (size_t e = scatter_begin_[k]; e < scatter_begin_[k + 1]; ++e)
+      H[scatter_[e].pos] += scatter_[e].coeff * Hu.data()[scatter_[e].ab];
   }
-  Eigen::SparseMatrix<double> Hl(m, m);
-  Hl.setFromTriplets(t.begin(), t.end());
   gradient = Pl_.transpose() * gl;
-  hessian = Eigen::SparseMatrix<double>(Pl_.transpose() * Hl * Pl_);
   return E;
 }
 

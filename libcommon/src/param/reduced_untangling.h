@@ -48,11 +48,21 @@ class ReducedUntangling {
   //! min det J over the faces that move.
   double min_det(const Eigen::VectorXd& y) const;
   //! E(y) with its gradient and the sum of the per-face projected Hessians, Pᵀ H P (both triangles).
+  //! The Hessian's pattern is the same on every call (every entry any face can reach, and the whole
+  //! diagonal, stored even when zero), so a factorization can keep its symbolic analysis.
   double assemble(const Eigen::VectorXd& y, double epsilon, double lambda, Eigen::VectorXd& gradient,
                   Eigen::SparseMatrix<double>& hessian) const;
 
  private:
   Eigen::Matrix<double, 6, 1> corner_values(const Eigen::VectorXd& xl, size_t k) const;
+  void build_hessian_scatter();
+
+  //! One term of Pᵀ H P: entry `pos` of the Hessian's value array gets coeff · (H_f)_{ab}.
+  struct Scatter {
+    int pos;
+    int ab;  // a * 6 + b
+    double coeff;
+  };
 
   Eigen::SparseMatrix<double> P_;   // n by n_free
   Eigen::VectorXd q_;               // n
@@ -63,6 +73,9 @@ class ReducedUntangling {
   std::vector<std::array<int, 6>> local_;   // their coordinates' rows in Pl
   std::vector<Eigen::Matrix<double, 4, 6>> G_;
   std::vector<double> w_;
+  Eigen::SparseMatrix<double> hessian_pattern_;  // n_free by n_free, values 0
+  std::vector<Scatter> scatter_;                 // face k's terms: [scatter_begin_[k], scatter_begin_[k+1])
+  std::vector<size_t> scatter_begin_;
 };
 
 }  // namespace lq::repair
