@@ -65,6 +65,27 @@ TEST(UntanglingEnergy, GradientAndHessianMatchFiniteDifferences) {
   }
 }
 
+TEST(UntanglingEnergy, ClosedFormProjectionEqualsTheEigenProjectionOfTheExactHessian) {
+  // The projected Hessian comes from a 2×2 block and two known eigenvalues (untangling_energy.cpp);
+  // it must be what clamping the eigenvalues of the exact 4×4 Hessian gives, on folded, collapsed,
+  // conformal (β = 0) and anti-conformal (α = 0) Jacobians alike.
+  const Eigen::Vector4d js[] = {{1.2, 0.3, -0.4, 0.9}, {0.5, 1.1, 0.7, -0.8}, {0.01, 0.0, 0.02, -0.03},
+                                {1, 0, 0, 1},           {0.6, -0.8, 0.8, 0.6}, {1, 0, 0, -1},
+                                {0, 0, 0, 0},           {-2.0, 0.1, 0.3, 0.4}, {0.2, 3.0, -2.9, 0.1}};
+  for (const double lambda : {1.0 / 128, 0.3})
+    for (const double eps : {1.0, 0.2, 1e-3})
+      for (const Eigen::Vector4d& j : js) {
+        Eigen::Vector4d g;
+        Eigen::Matrix4d Hpsd;
+        untangling_energy(j, lambda, eps, g, Hpsd);
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(untangling_energy_exact_hessian(j, lambda, eps));
+        const Eigen::Matrix4d expected =
+            eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+        EXPECT_LT((Hpsd - expected).norm(), 1e-9 * std::max(1.0, expected.norm()))
+            << "j = " << j.transpose() << ", lambda " << lambda << ", eps " << eps;
+      }
+}
+
 // ---- the repair on real MIQ constraints ------------------------------------------------------
 
 //! The pieces compute_parametrization builds, solved by the mixed-integer solver.
