@@ -11,6 +11,10 @@ target_compile_definitions(lq_test_support PUBLIC
   LQ_SHARED_DATA="${LQ_SHARED_DATA}" LQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LQ_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 
+# lq-testmesh: the generated test surfaces as OBJ files, to rerun a validity test by hand.
+add_executable(lq-testmesh tools/testmesh.cpp)
+target_link_libraries(lq-testmesh PRIVATE lq_test_support)
+
 # One GoogleTest runner per module: tests/unit/<module>/*_test.cpp -> test_<module>.
 set(module_deps_util lq_util)
 set(module_deps_mesh lq_mesh)
