@@ -31,17 +31,22 @@ struct Budget {
   }
 };
 
-//! Sparse identity, for the Levenberg shift of the Newton systems.
-Eigen::SparseMatrix<double> identity(Eigen::Index n) {
-  Eigen::SparseMatrix<double> I(n, n);
-  I.setIdentity();
-  return I;
+//! Positions of the diagonal entries in a compressed matrix that stores its whole diagonal (the
+//! Hessians of ReducedUntangling do), for the Levenberg shift without building H + σI.
+std::vector<int> diagonal_positions(const Eigen::SparseMatrix<double>& H) {
+  std::vector<int> pos(size_t(H.cols()));
+  const int* outer = H.outerIndexPtr();
+  const int* inner = H.innerIndexPtr();
+  for (Eigen::Index j = 0; j < H.cols(); ++j)
+    pos[size_t(j)] = int(std::lower_bound(inner + outer[j], inner + outer[j + 1], int(j)) - inner);
+  return pos;
 }
 
 //! Newton steps on E_ε from y until the decrease stalls; returns the steps taken.
 int newton_descent(const repair::ReducedUntangling& R, double epsilon, const RepairOptions& o,
                    SparseCholesky& chol, Eigen::VectorXd& y, Budget& budget) {
-  const Eigen::SparseMatrix<double> I = identity(R.size());
+  std::vector<int> diagonal;
+  Eigen::SparseMatrix<double> Hs;
   int steps = 0;
   for (; steps < o.max_newton_iterations && !budget.exhausted(); ++steps) {
     --budget.newton_left;
@@ -51,9 +56,16 @@ int newton_descent(const repair::ReducedUntangling& R, double epsilon, const Rep
     const double E = R.assemble(y, epsilon, o.lambda, g, H);
     // The projected Hessians can leave directions without curvature (variables of zero-area faces
     // only, or clamped eigenvalues): a small shift keeps the system definite, raised on failure.
-    const double mean_diag = std::max(H.diagonal().cwiseAbs().mean(), 1e-300);
+    if (diagonal.empty()) diagonal = diagonal_positions(H);
+    double mean_diag = 0;
+    for (int p : diagonal) mean_diag += std::abs(H.valuePtr()[p]);
+    mean_diag = std::max(mean_diag / double(std::max<size_t>(diagonal.size(), 1)), 1e-300);
     bool ok = false;
-    for (double shift = 1e-9; shift < 1 && !ok; shift *= 100) ok = chol.factorize(H + (shift * mean_diag) * I);
+    for (double shift = 1e-9; shift < 1 && !ok; shift *= 100) {
+      Hs = H;
+      for (int p : diagonal) Hs.valuePtr()[p] += shift * mean_diag;
+      ok = chol.factorize(Hs);
+    }
     if (!ok) break;
     const Eigen::VectorXd dy = -chol.solve(g);
     const double slope = g.dot(dy);
