@@ -18,9 +18,10 @@
 //! Σ_f A(f̂)/S(f)² f_ε(J_f), minimised with ε decreased over outer iterations by the paper's rule
 //! (ε_{k+1} = 2 sqrt(μ(μ − D_min)) with μ = (1 − σ) χ(D_min, ε_k), σ = max(1 − E_k/E_{k−1}, 0.1))
 //! until no face is bad. Inner iterations are Newton steps with per-face Hessians projected to
-//! positive semi-definite, on the reduced variables y of x = P y + q (constraint_elimination.h),
-//! assembled as Pᵀ H P and solved by sparse Cholesky, with a backtracking line search that keeps
-//! the energy decreasing.
+//! positive semi-definite (in closed form, untangling_energy.h), on the reduced variables y of
+//! x = P y + q (constraint_elimination.h), assembled as Pᵀ H P into a sparsity pattern fixed per
+//! region (so the Cholesky factorization's symbolic analysis is done once per region), with a
+//! backtracking line search that keeps the energy decreasing.
 //!
 //! Locality: only the vertices within `region_radius` target edge lengths (graph distance along
 //! edges, in units of S) of a bad face move; the rest of the map, the optimum of E_orient, stays as

@@ -22,7 +22,10 @@ double untangling_chi(double D, double epsilon);
 double untangling_energy(const Eigen::Vector4d& j, double lambda, double epsilon);
 
 //! \brief f_ε(J) with its gradient and a positive semi-definite approximation of its Hessian
-//! (the exact Hessian with negative eigenvalues clamped to 0, Teran et al. 2005's projection).
+//! (the exact Hessian with negative eigenvalues clamped to 0, Teran et al. 2005's projection). f
+//! depends on J only through |conformal part|² and |anti-conformal part|², so the eigenvectors are
+//! known but for one 2×2 block: the projection is computed in closed form, not by a 4×4
+//! eigen-solver.
 //! \param[out] gradient ∂f/∂j \param[out] hessian 4×4, symmetric positive semi-definite
 //! \return f_ε(J)
 double untangling_energy(const Eigen::Vector4d& j, double lambda, double epsilon,
