@@ -13,7 +13,7 @@
 #include "lq/relax/corner_energy.h"
 #include "lq/relax/feature_curves.h"
 #include "lq/relax/quad_quality.h"
-#include "lq/metrics/surface_projector.h"
+#include "lq/relax/input_surface.h"
 #include "lq/util/errors.h"
 #include "vertex_roles.h"
 
@@ -26,19 +26,12 @@ constexpr double kMinEdgeFraction = 0.05;  // of s: no edge is shortened below t
 constexpr double kStillFraction = 1e-3;    // of s: a vertex moving less than this did not move
 constexpr double kMaxStepFraction = 0.25;  // of s: one Newton step is at most this long
 constexpr double kLowJacobian = 0.2;       // RelaxStats::low_quads counts quads below this
+constexpr double kCellFraction = 0.25;     // of s: grid cells of the first closest-point search
 
 // A quad corner the vertex belongs to: quad q, corner slot (0..3) of the vertex in it.
 struct Incidence {
   int quad, slot;
 };
-
-Eigen::Vector3d face_normal(const TriMesh& mesh, int f) {
-  auto h = mesh.halfedge_handle(mesh.face_handle(f));
-  const Eigen::Vector3d a = to_eigen(mesh.point(mesh.from_vertex_handle(h)));
-  const Eigen::Vector3d b = to_eigen(mesh.point(mesh.to_vertex_handle(h)));
-  const Eigen::Vector3d c = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
-  return (b - a).cross(c - a).normalized();
-}
 
 class Relaxer {
  public:
@@ -63,13 +56,14 @@ class Relaxer {
   int tangent_basis(int v, Eigen::Matrix<double, 3, 2>& basis) const;
   Eigen::Vector3d newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims) const;
   bool relax_vertex(int v, double eps);
+  bool try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0);
   void count_low_quads(RelaxStats& stats) const;
 
   const QuadMesh& quads_;
   const TriMesh& input_;
   double s_;
   RelaxOptions options_;
-  SurfaceProjector surface_;
+  InputSurface surface_;
   FeatureCurves curves_;
   CornerEnergyParameters energy_;
   VertexRoles roles_;
@@ -86,7 +80,7 @@ class Relaxer {
 };
 
 Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o)
-    : quads_(quads), input_(input), s_(s), options_(o), surface_(input),
+    : quads_(quads), input_(input), s_(s), options_(o), surface_(input, kCellFraction * s),
       curves_(feature_curves(input, o.feature_angle_deg)) {
   const double l = o.reference_length > 0 ? o.reference_length : s;
   energy_.inverse_length2 = 1.0 / (l * l);
@@ -111,7 +105,7 @@ void Relaxer::build_incidence() {
   std::vector<Eigen::Vector3d> input_normal(pos_.size());
   for (size_t v = 0; v < pos_.size(); ++v) {
     where_[v] = surface_.closest(pos_[v]);
-    input_normal[v] = face_normal(input_, where_[v].face);
+    input_normal[v] = surface_.normal(where_[v].face);
   }
   double worst = 0;
   for (size_t q = 0; q < nf; ++q) {
@@ -224,7 +218,7 @@ bool Relaxer::center_within_limit(int q, int v, const Eigen::Vector3d& x, Surfac
   for (int i = 0; i < 4; ++i) c += 0.25 * corner_point(q, i, v, x);
   hint = center_where_[size_t(q)];
   if (surface_.distance_to_face(c, hint) <= deviation_limit_[size_t(q)]) return true;
-  hint = surface_.closest(c, hint);
+  hint = surface_.closest_near(c, hint);
   return (hint.position - c).norm() <= deviation_limit_[size_t(q)];
 }
 
@@ -253,7 +247,7 @@ Eigen::Vector3d Relaxer::project(int v, const Eigen::Vector3d& y, double reach, 
     *where = SurfacePoint{};
     return p.position;
   }
-  *where = surface_.closest(y, where_[size_t(v)]);
+  *where = surface_.closest_near(y, where_[size_t(v)]);
   return where->position;
 }
 
@@ -315,8 +309,7 @@ bool Relaxer::relax_vertex(int v, double eps) {
   Eigen::Matrix<double, 3, 2> basis;
   const int dims = tangent_basis(v, basis);
   if (dims == 0) return false;
-  const Eigen::Vector3d x = pos_[size_t(v)];
-  const double e0 = local_energy(v, x, eps, nullptr);
+  const double e0 = local_energy(v, pos_[size_t(v)], eps, nullptr);
   if (!std::isfinite(e0)) return false;
   const Eigen::Vector3d d = newton_direction(v, eps, basis, dims);
   if (!(d.norm() > 0)) return false;
@@ -324,6 +317,13 @@ bool Relaxer::relax_vertex(int v, double eps) {
   // extraction (the distance to the input is the extraction's).
   const double bound = (eps > 0 ? options_.max_displacement
                                 : std::min(options_.max_displacement, options_.smoothing_displacement)) * s_;
+  return try_step(v, d, bound, eps, e0);
+}
+
+// Move v along d, halving the step until the projected position lowers the corner energy below
+// e0 and is acceptable; true if it moved.
+bool Relaxer::try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0) {
+  const Eigen::Vector3d x = pos_[size_t(v)];
   double t = 1.0;
   for (int k = 0; k < kHalvings; ++k, t *= 0.5) {
     int segment = roles_.segment[size_t(v)];
@@ -426,6 +426,7 @@ QuadMesh relax_quads(const QuadMesh& quads, const TriMesh& input, double s, cons
   RelaxStats& st = stats ? *stats : local;
   st = RelaxStats{};
   Relaxer relaxer(quads, input, s, options);
+  st.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   QuadMesh out = relaxer.run(progress, st);
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   st.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;

@@ -56,7 +56,7 @@ CurveHit curve_at(const TriMesh& input, const FeatureCurves& curves, const Surfa
 
 }  // namespace
 
-VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const SurfaceProjector& surface,
+VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const InputSurface& surface,
                               const FeatureCurves& curves, double tolerance) {
   const size_t n = size_t(quads.vertices.rows());
   VertexRoles r;

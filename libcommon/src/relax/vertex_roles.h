@@ -7,7 +7,7 @@
 #include "lq/extract/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
 #include "lq/relax/feature_curves.h"
-#include "lq/metrics/surface_projector.h"
+#include "lq/relax/input_surface.h"
 
 namespace lq::relax {
 
@@ -22,7 +22,7 @@ struct VertexRoles {
 //! \brief Classify the vertices of `quads`. A vertex is on a curve (or at a corner) when it lies
 //! within `tolerance` (model units) of it. Quad mesh boundary vertices must be on an input
 //! boundary curve to move; vertices of non-quad faces and isolated vertices stay put.
-VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const SurfaceProjector& surface,
+VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const InputSurface& surface,
                               const FeatureCurves& curves, double tolerance);
 
 }  // namespace lq::relax
