@@ -7,10 +7,12 @@
 
 #include "cli/run_tool.h"
 #include "lq/formats/atomic_file.h"
+#include "lq/formats/edge_length_by_sizing_json.h"
 #include "lq/formats/quality_json.h"
 #include "lq/formats/sha256.h"
 #include "lq/formats/stage_io.h"
 #include "lq/formats/write_polygon_mesh.h"
+#include "lq/metrics/edge_length_by_sizing.h"
 #include "lq/metrics/quality_report.h"
 #include "lq/relax/relax_quads.h"
 #include "lq/util/errors.h"
@@ -32,6 +34,7 @@ nlohmann::json options_json(const lq::relax::RelaxOptions& o) {
   return {{"max_sweeps", o.max_sweeps}, {"max_displacement", o.max_displacement},
           {"smoothing_displacement", o.smoothing_displacement},
           {"keep_jacobian", o.keep_jacobian}, {"size_weight", o.size_weight},
+          {"smoothing_size_weight", o.smoothing_size_weight},
           {"aspect_weight", o.aspect_weight}, {"deviation_share", o.deviation_share},
           {"feature_angle_deg", o.feature_angle_deg}, {"reference_length", o.reference_length}};
 }
@@ -70,7 +73,10 @@ int main(int argc, char** argv) {
                  "A quad's scaled Jacobian may fall to min(its input value, this), never below (dimensionless, in [-1, 1])")
       ->capture_default_str();
   app.add_option("--size-weight", options.size_weight,
-                 "Weight of the size term (edges of length s) against the shape term (right angles), >= 0")
+                 "Weight of the size term (edges of length s) against the shape term (right angles) while untangling, >= 0")
+      ->capture_default_str();
+  app.add_option("--smoothing-size-weight", options.smoothing_size_weight,
+                 "The same weight for vertices whose corners are all valid (shape improvement, not untangling), >= 0")
       ->capture_default_str();
   app.add_option("--aspect-weight", options.aspect_weight,
                  "Share of the shape term that also asks for equal edges at each corner, in [0, 1]")
@@ -106,11 +112,8 @@ int main(int argc, char** argv) {
     tools::RelaxInputs in = tools::read_relax_inputs(input, mesh_override, ctx.current_file);
     for (const auto& w : in.warnings) warn(w);
     options.feature_angle_deg = feature_angle != -1 ? feature_angle : in.feature_angle_deg;
-    if (in.parameters.contains("sizing") && !in.parameters["sizing"].is_null())
-      warn("the sizing field is not used: the energy aims at the uniform s = " + std::to_string(in.s));
-
     relax::RelaxStats rs;
-    const QuadMesh relaxed = relax::relax_quads(in.quads, in.mesh.mesh, in.s, options, ctx.progress(), &rs);
+    const QuadMesh relaxed = relax::relax_quads(in.quads, in.mesh.mesh, in.s, options, ctx.progress(), &rs, in.sizing);
 
     const auto t0 = std::chrono::steady_clock::now();
     ctx.info("quality figures");
@@ -134,6 +137,11 @@ int main(int argc, char** argv) {
     side["stats"] = formats::quality_json(after, in.s, "quads sidecar");
     side["stats"]["before"] = formats::quality_json(before, in.s, "quads sidecar");
     side["stats"]["relaxation"] = relaxation_json(rs);
+    if (in.sizing.size()) {
+      const EdgeLengthBySizing by_sizing = edge_length_by_sizing(relaxed, in.mesh.mesh, in.sizing);
+      side["stats"]["edge_length_by_sizing"] = formats::edge_length_by_sizing_json(by_sizing);
+      side["stats"]["edge_length_achieved_over_asked_mean"] = by_sizing.achieved_over_asked_mean;
+    }
     side["stats"]["seconds"] = rs.seconds;
     side["stats"]["seconds_quality"] = quality_s;
     side["stats"]["warnings"] = ctx.warnings();

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "lq/formats/sha256.h"
+#include "lq/formats/stage_io.h"
 #include "lq/util/errors.h"
 
 namespace lq::tools {
@@ -88,6 +89,22 @@ void check_recorded_hash(const nlohmann::json& sidecar, const std::string& path,
       warnings.push_back(path + ": differs from the file its sidecar recorded (edited or replaced?)");
 }
 
+// lq_sizing of the param stage the quads were extracted from (inputs[0] of their sidecar).
+Eigen::VectorXd param_sizing(const nlohmann::json& quads_sidecar, const std::string& sidecar_path,
+                             std::vector<std::string>& warnings, std::string& current_file) {
+  const auto it = quads_sidecar.find("inputs");
+  if (it == quads_sidecar.end() || !it->is_array() || it->empty() || !(*it)[0].is_object() ||
+      !(*it)[0].contains("path"))
+    return {};
+  const std::string param = resolve((*it)[0]["path"].get<std::string>(), sidecar_path);
+  if (fs::path(param).extension() != ".ply" || !fs::exists(param)) return {};
+  current_file = param;
+  const formats::LoadedStage stage =
+      formats::read_stage(param, "lq.param", 1, [&](const std::string& w) { warnings.push_back(param + ": " + w); });
+  if (!stage.file.has(formats::Element::Face, "lq_sizing")) return {};
+  return stage.file.columns(formats::Element::Face, {"lq_sizing"}).col(0);
+}
+
 }  // namespace
 
 RelaxInputs read_relax_inputs(const std::string& quads_path, const std::string& input_override,
@@ -122,6 +139,15 @@ RelaxInputs read_relax_inputs(const std::string& quads_path, const std::string& 
   read.merge_duplicate_vertices = in.parameters.value("merge_duplicate_vertices", false);
   read.repair_non_manifold = in.parameters.value("repair_non_manifold", false);
   in.mesh = formats::read_mesh(in.mesh_path, read);
+  if (in.parameters.contains("sizing") && !in.parameters["sizing"].is_null()) {
+    in.sizing = param_sizing(in.sidecar, sidecar_path, in.warnings, current_file);
+    if (in.sizing.size() != 0 && in.sizing.size() != Eigen::Index(in.mesh.mesh.n_faces())) {
+      in.warnings.push_back("the sizing field of the param stage has " + std::to_string(in.sizing.size()) +
+                            " faces, the input mesh " + std::to_string(in.mesh.mesh.n_faces()) +
+                            ": not used, the energy aims at the uniform s");
+      in.sizing.resize(0);
+    }
+  }
   current_file.clear();
   return in;
 }

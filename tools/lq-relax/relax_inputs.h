@@ -22,6 +22,9 @@ struct RelaxInputs {
   formats::InputMesh mesh;
   double s = 0;                //!< target edge length, model units
   double feature_angle_deg = 40;  //!< lq-field's --feature-angle as recorded
+  //! S(f) per input face from the param stage's lq_sizing, when the quads came from one that
+  //! carries it (empty otherwise).
+  Eigen::VectorXd sizing;
   std::vector<std::string> warnings;
 };
 
@@ -29,6 +32,8 @@ struct RelaxInputs {
 //! lq.quads/1) and the input mesh: `input_override` if given, else the input that the sidecars
 //! record, followed from NAME.quads.json through NAME.param/field/normals.json (a relative path is
 //! tried from the working directory, then from the directory of the sidecar that names it).
+//! The sizing field is read from the param stage file that NAME.quads.json names first, when it is
+//! an lq.param/1 .ply with `lq_sizing` on as many faces as the input mesh has.
 //! \param[out] current_file set to the file being read, for error messages.
 //! \throw IoError, InputError naming the file (exit 3).
 RelaxInputs read_relax_inputs(const std::string& quads_path, const std::string& input_override,

@@ -35,7 +35,7 @@ struct Incidence {
 
 class Relaxer {
  public:
-  Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o);
+  Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o, const Eigen::VectorXd* sizing);
   QuadMesh run(const Progress& progress, RelaxStats& stats);
 
  private:
@@ -68,6 +68,7 @@ class Relaxer {
   CornerEnergyParameters energy_;
   VertexRoles roles_;
   std::vector<Eigen::Vector3d> original_, pos_;
+  std::vector<double> target_length_;            // per vertex: the edge length its corner aims at
   std::vector<std::vector<Incidence>> incident_;
   std::vector<double> start_jacobian_;           // per face (quads only): the input's
   std::vector<double> jacobian_floor_;           // per face: the least scaled Jacobian it may reach
@@ -79,7 +80,8 @@ class Relaxer {
   std::vector<SurfacePoint> trial_center_;       // per incident quad of the vertex being moved
 };
 
-Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o)
+Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o,
+                 const Eigen::VectorXd* sizing)
     : quads_(quads), input_(input), s_(s), options_(o), surface_(input, kCellFraction * s),
       curves_(feature_curves(input, o.feature_angle_deg)) {
   const double l = o.reference_length > 0 ? o.reference_length : s;
@@ -91,6 +93,10 @@ Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const Re
   for (size_t v = 0; v < original_.size(); ++v) original_[v] = quads.vertices.row(Eigen::Index(v)).transpose();
   pos_ = original_;
   build_incidence();
+  // The sizing field at the input face under each vertex, else the reference length.
+  target_length_.assign(pos_.size(), l);
+  if (sizing && sizing->size() > 0)
+    for (size_t v = 0; v < pos_.size(); ++v) target_length_[v] = (*sizing)[Eigen::Index(where_[v].face)];
 }
 
 void Relaxer::build_incidence() {
@@ -189,6 +195,8 @@ int Relaxer::count_folded_corners() const {
 double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen::Vector3d* grad) const {
   CornerEnergyParameters p = energy_;
   p.epsilon = eps;
+  // The size term helps untangling find room; shape improvement mostly asks for right angles.
+  if (!(eps > 0)) p.size_weight = options_.smoothing_size_weight;
   double e = 0;
   if (grad) grad->setZero();
   for (const Incidence& in : incident_[size_t(v)]) {
@@ -198,6 +206,8 @@ double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen:
       const Eigen::Vector3d a = corner_point(in.quad, j, v, x), b = corner_point(in.quad, j + 1, v, x),
                             c = corner_point(in.quad, j + 3, v, x);
       Eigen::Vector3d g1, g2;
+      const double l = target_length_[size_t(quads_.faces[size_t(in.quad)][size_t(j & 3)])];
+      p.inverse_length2 = 1.0 / (l * l);
       const double f = corner_energy(b - a, c - a, n, p, grad ? &g1 : nullptr, grad ? &g2 : nullptr);
       if (!std::isfinite(f)) return f;
       e += f;
@@ -408,7 +418,7 @@ void check_options(double s, const RelaxOptions& o) {
   if (!(o.max_displacement >= 0) || !(o.smoothing_displacement >= 0))
     throw InputError("relax: the displacement bounds must be >= 0");
   if (!(o.keep_jacobian >= -1 && o.keep_jacobian <= 1)) throw InputError("relax: keep_jacobian must be in [-1, 1]");
-  if (!(o.size_weight >= 0)) throw InputError("relax: the size weight must be >= 0");
+  if (!(o.size_weight >= 0) || !(o.smoothing_size_weight >= 0)) throw InputError("relax: the size weights must be >= 0");
   if (!(o.aspect_weight >= 0 && o.aspect_weight <= 1)) throw InputError("relax: the aspect weight must be in [0, 1]");
   if (!(o.deviation_share >= 0)) throw InputError("relax: the deviation share must be >= 0");
   if (!(o.feature_angle_deg > 0 && o.feature_angle_deg <= 180)) throw InputError("relax: the feature angle must be in (0, 180]");
@@ -418,14 +428,21 @@ void check_options(double s, const RelaxOptions& o) {
 }  // namespace
 
 QuadMesh relax_quads(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& options,
-                     const Progress& progress, RelaxStats* stats) {
+                     const Progress& progress, RelaxStats* stats, const Eigen::VectorXd& face_sizing) {
   check_options(s, options);
+  if (face_sizing.size() != 0) {
+    if (face_sizing.size() != Eigen::Index(input.n_faces()))
+      throw InputError("relax: the sizing field has " + std::to_string(face_sizing.size()) + " values for " +
+                       std::to_string(input.n_faces()) + " faces");
+    if (!(face_sizing.minCoeff() > 0) || !face_sizing.allFinite())
+      throw InputError("relax: the sizing field must be positive and finite");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   RelaxStats local;
   RelaxStats& st = stats ? *stats : local;
   st = RelaxStats{};
-  Relaxer relaxer(quads, input, s, options);
+  Relaxer relaxer(quads, input, s, options, &face_sizing);
   st.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   QuadMesh out = relaxer.run(progress, st);
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -81,7 +81,7 @@ TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
   RelaxOptions o;
   // Right angles alone do not make the spacing uniform (any tensor grid has them): the size and
   // equal-legs terms do, and they are weighted up to converge in fewer sweeps.
-  o.size_weight = 0.5;
+  o.smoothing_size_weight = 0.5;
   o.aspect_weight = 0.2;
   o.max_sweeps = 400;
   RelaxStats st;
@@ -94,6 +94,45 @@ TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
   EXPECT_LE(max_displacement(out, jittered), o.max_displacement * h + 1e-12);
   EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.999);
   EXPECT_LT(element_quality(out, h).angle_deviation_max_deg, 0.5);
+}
+
+TEST(RelaxQuads, SizingFieldMovesTheGridTowardsTheSmallerSizesSide) {
+  // A slightly jittered grid on the unit square (a perfect one may not move: no quad may lose
+  // scaled Jacobian below the input's minimum), the sizing field asking 0.6 h left of x = 0.5 and
+  // 1.4 h right of it: the left quads shrink, the right ones grow, so the interior vertical grid
+  // lines move left. With the uniform s they stay about where they are.
+  const int n = 8;
+  const double h = 1.0 / n;
+  QuadMesh grid = quad_grid(n, h);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.03 * h, 0.03 * h);
+  for (int j = 1; j < n; ++j)
+    for (int i = 1; i < n; ++i) grid.vertices.row(j * (n + 1) + i) += Eigen::RowVector3d(u(rng), u(rng), 0);
+  const TriMesh plane = test::make_grid(16, 16, 1.0, 1.0);
+  Eigen::VectorXd sizing(Eigen::Index(plane.n_faces()));
+  for (auto f : plane.faces()) {
+    double cx = 0;
+    for (auto v : plane.fv_range(f)) cx += plane.point(v)[0] / 3;
+    sizing[f.idx()] = cx < 0.5 ? 0.6 * h : 1.4 * h;
+  }
+  RelaxOptions o;
+  o.smoothing_size_weight = 1.0;
+  o.max_sweeps = 100;
+  const QuadMesh uniform = relax_quads(grid, plane, h, o);
+  const QuadMesh sized = relax_quads(grid, plane, h, o, {}, nullptr, sizing);
+  EXPECT_EQ(sized.faces, grid.faces);
+  const int middle = n / 2;  // the column of vertices at x = 0.5
+  auto mean_shift = [&](const QuadMesh& q) {
+    double shift = 0;
+    for (int j = 1; j < n; ++j) shift += q.vertices(j * (n + 1) + middle, 0) - 0.5;
+    return shift / (n - 1);
+  };
+  EXPECT_LT(std::abs(mean_shift(uniform)), 0.03 * h);
+  EXPECT_LT(mean_shift(sized), -0.1 * h);
+  EXPECT_LE(max_displacement(sized, grid), o.max_displacement * h + 1e-12);
+  EXPECT_GT(element_quality(sized, h).scaled_jacobian_min, 0.5);
+  EXPECT_THROW(relax_quads(grid, plane, h, o, {}, nullptr, Eigen::VectorXd::Constant(3, h)), InputError);
+  EXPECT_THROW(relax_quads(grid, plane, h, o, {}, nullptr, Eigen::VectorXd::Zero(sizing.size())), InputError);
 }
 
 TEST(RelaxQuads, InvertedQuadPlantedInAValidGridIsUntangled) {

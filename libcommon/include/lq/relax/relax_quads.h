@@ -35,7 +35,8 @@ struct RelaxOptions {
   //! The same bound for steps of vertices whose corners are all valid (not untangling), fraction of s
   double smoothing_displacement = 0.3;
   double keep_jacobian = 0.5;      //!< a quad may lose scaled Jacobian down to this (never below its input value nor the input's minimum)
-  double size_weight = 0.05;       //!< weight of the size term (edge length s) against the shape term (right angles)
+  double size_weight = 0.05;       //!< weight of the size term (edge length s) against the shape term (right angles), untangling
+  double smoothing_size_weight = 0.01;  //!< the same weight for steps of vertices whose corners are all valid
   double aspect_weight = 0.0;      //!< share of the shape term that also asks for equal edges at a corner
   //! A quad's centre may get as far from the input surface as it was in the input, or this share
   //! of the largest such distance over the input quads, not farther (keeps the Hausdorff distance).
@@ -69,8 +70,12 @@ struct RelaxStats {
 //! \param[in] input the triangle mesh the quads were extracted from.
 //! \param[in] s target edge length, model units (> 0).
 //! \return the same faces, vertices moved.
-//! \throw InputError if s <= 0 or an option is out of range.
+//! \param[in] face_sizing optional S(f), one positive target edge length per input face (model
+//!   units): each vertex's corners then aim at S of the input face under it instead of the
+//!   reference length (the size term; the shape term does not depend on it). Bounds stay in s.
+//! \throw InputError if s <= 0, an option is out of range or the sizing does not fit the input.
 QuadMesh relax_quads(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& options = {},
-                     const Progress& progress = {}, RelaxStats* stats = nullptr);
+                     const Progress& progress = {}, RelaxStats* stats = nullptr,
+                     const Eigen::VectorXd& face_sizing = Eigen::VectorXd());
 
 }  // namespace lq::relax
