@@ -7,7 +7,7 @@
 //! one damped Newton step of the sum of corner energies (corner_energy.h) of the corners that the
 //! vertex belongs to, in its tangent plane (surface vertices) or along its curve (feature and
 //! boundary vertices, feature_curves.h), then projects the vertex back onto the input triangles
-//! (lq/metrics/surface_projector.h) or onto its curve. A trial position is accepted only if
+//! by a walk from where it was (input_surface.h: it stays on its own sheet) or onto its curve. A trial position is accepted only if
 //!  - the energy decreases (eps = 0 is a barrier: a valid corner never folds),
 //!  - it stays within max_displacement * s of the vertex's original position (untangling steps),
 //!    or within min(max_displacement, smoothing_displacement) * s (steps of valid neighbourhoods),
@@ -30,10 +30,10 @@ namespace lq::relax {
 
 //! \brief Options of relax_quads(); each default is the one lq-relax --help shows.
 struct RelaxOptions {
-  int max_sweeps = 10;             //!< bound on the Gauss-Seidel sweeps over all vertices
+  int max_sweeps = 30;             //!< bound on the Gauss-Seidel sweeps over all vertices
   double max_displacement = 0.5;   //!< largest distance of a vertex from its original position, fraction of s
   //! The same bound for steps of vertices whose corners are all valid (not untangling), fraction of s
-  double smoothing_displacement = 0.3;
+  double smoothing_displacement = 0.5;
   double keep_jacobian = 0.5;      //!< a quad may lose scaled Jacobian down to this (never below its input value nor the input's minimum)
   double size_weight = 0.05;       //!< weight of the size term (edge length s) against the shape term (right angles), untangling
   double smoothing_size_weight = 0.01;  //!< the same weight for steps of vertices whose corners are all valid
