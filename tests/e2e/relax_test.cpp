@@ -86,6 +86,45 @@ TEST(Relax, RealPipelineOutputIsRelaxedWithTheInputFoundThroughTheSidecars) {
   EXPECT_TRUE(st["warnings"].is_array());
   for (const char* key : {"scaled_jacobian_p1", "angle_deviation_p99_deg", "edge_length_std_over_s", "hausdorff"})
     EXPECT_TRUE(st.contains(key) && st["before"].contains(key)) << key;
+  EXPECT_FALSE(st.contains("edge_length_by_sizing")) << "no sizing field in this pipeline";
+}
+
+TEST(Relax, SizingFieldOfTheParamStageIsReportedAgainstTheRelaxedEdges) {
+  const std::string dir = lq::test::temp_dir("relax-sizing");
+  const std::string in = lq::test::test_data("bumpy_small_2k.off");
+  const lq::formats::InputMesh mesh = lq::formats::read_mesh(in, {});
+  // Per-vertex S: 4% of the diagonal on the low-x half, 8% on the other.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (auto v : mesh.mesh.vertices()) {
+    lo = lo.cwiseMin(lq::to_eigen(mesh.mesh.point(v)));
+    hi = hi.cwiseMax(lq::to_eigen(mesh.mesh.point(v)));
+  }
+  const double diag = (hi - lo).norm(), mid = 0.5 * (lo.x() + hi.x());
+  {
+    std::ofstream sizing(dir + "/S.txt");
+    sizing.precision(17);
+    for (auto v : mesh.mesh.vertices()) sizing << (mesh.mesh.point(v)[0] < mid ? 0.04 : 0.08) * diag << "\n";
+  }
+  const std::string bin = fs::path(relax()).parent_path().string() + "/", b = dir + "/b";
+  for (const std::string& cmd :
+       {bin + "lq-normals -q " + in + " -o " + b + ".normals.ply --sizing " + dir + "/S.txt",
+        bin + "lq-field -q " + b + ".normals.ply -o " + b + ".field.ply",
+        bin + "lq-param -q " + b + ".field.ply -o " + b + ".param.ply",
+        bin + "lq-extract -q " + b + ".param.ply -o " + b + ".quads.obj", relax() + " -q " + b + ".quads.obj -o " + b + ".relaxed.obj"}) {
+    const auto r = run_command(cmd);
+    ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.err;
+  }
+  const nlohmann::json quads = lq::test::read_json(b + ".quads.json"), relaxed = lq::test::read_json(b + ".relaxed.json");
+  ASSERT_TRUE(quads["stats"].contains("edge_length_by_sizing"));
+  ASSERT_TRUE(relaxed["stats"].contains("edge_length_by_sizing")) << "the relaxed sidecar reports the sizing field too";
+  const nlohmann::json& regions = relaxed["stats"]["edge_length_by_sizing"];
+  ASSERT_EQ(regions.size(), quads["stats"]["edge_length_by_sizing"].size());
+  ASSERT_GE(regions.size(), 2u);
+  EXPECT_NEAR(regions[0]["asked"].get<double>(), 0.04 * diag, 0.04 * diag * 1e-6);
+  EXPECT_NEAR(regions.back()["asked"].get<double>(), 0.08 * diag, 0.08 * diag * 1e-6);
+  // The relaxation keeps the small region's edges shorter than the large region's.
+  EXPECT_LT(regions[0]["achieved_mean"].get<double>(), regions.back()["achieved_mean"].get<double>());
+  for (const auto& w : relaxed["stats"]["warnings"]) EXPECT_EQ(w.get<std::string>().find("sizing"), std::string::npos) << w;
 }
 
 TEST(Relax, PlantedInvertedQuadIsUntangled) {
