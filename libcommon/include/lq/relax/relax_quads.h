@@ -33,7 +33,7 @@ struct RelaxOptions {
   int max_sweeps = 30;             //!< bound on the Gauss-Seidel sweeps over all vertices
   double max_displacement = 0.5;   //!< largest distance of a vertex from its original position, fraction of s
   //! The same bound for steps of vertices whose corners are all valid (not untangling), fraction of s
-  double smoothing_displacement = 0.5;
+  double smoothing_displacement = 0.4;
   double keep_jacobian = 0.5;      //!< a quad may lose scaled Jacobian down to this (never below its input value nor the input's minimum)
   double size_weight = 0.05;       //!< weight of the size term (edge length s) against the shape term (right angles), untangling
   double smoothing_size_weight = 0.01;  //!< the same weight for steps of vertices whose corners are all valid
