@@ -13,7 +13,7 @@
 #include "lq/relax/corner_energy.h"
 #include "lq/relax/feature_curves.h"
 #include "lq/relax/quad_quality.h"
-#include "lq/metrics/surface_projector.h"
+#include "lq/relax/input_surface.h"
 #include "lq/util/errors.h"
 #include "vertex_roles.h"
 
@@ -26,23 +26,16 @@ constexpr double kMinEdgeFraction = 0.05;  // of s: no edge is shortened below t
 constexpr double kStillFraction = 1e-3;    // of s: a vertex moving less than this did not move
 constexpr double kMaxStepFraction = 0.25;  // of s: one Newton step is at most this long
 constexpr double kLowJacobian = 0.2;       // RelaxStats::low_quads counts quads below this
+constexpr double kCellFraction = 0.25;     // of s: grid cells of the first closest-point search
 
 // A quad corner the vertex belongs to: quad q, corner slot (0..3) of the vertex in it.
 struct Incidence {
   int quad, slot;
 };
 
-Eigen::Vector3d face_normal(const TriMesh& mesh, int f) {
-  auto h = mesh.halfedge_handle(mesh.face_handle(f));
-  const Eigen::Vector3d a = to_eigen(mesh.point(mesh.from_vertex_handle(h)));
-  const Eigen::Vector3d b = to_eigen(mesh.point(mesh.to_vertex_handle(h)));
-  const Eigen::Vector3d c = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
-  return (b - a).cross(c - a).normalized();
-}
-
 class Relaxer {
  public:
-  Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o);
+  Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o, const Eigen::VectorXd* sizing);
   QuadMesh run(const Progress& progress, RelaxStats& stats);
 
  private:
@@ -63,17 +56,19 @@ class Relaxer {
   int tangent_basis(int v, Eigen::Matrix<double, 3, 2>& basis) const;
   Eigen::Vector3d newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims) const;
   bool relax_vertex(int v, double eps);
+  bool try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0);
   void count_low_quads(RelaxStats& stats) const;
 
   const QuadMesh& quads_;
   const TriMesh& input_;
   double s_;
   RelaxOptions options_;
-  SurfaceProjector surface_;
+  InputSurface surface_;
   FeatureCurves curves_;
   CornerEnergyParameters energy_;
   VertexRoles roles_;
   std::vector<Eigen::Vector3d> original_, pos_;
+  std::vector<double> target_length_;            // per vertex: the edge length its corner aims at
   std::vector<std::vector<Incidence>> incident_;
   std::vector<double> start_jacobian_;           // per face (quads only): the input's
   std::vector<double> jacobian_floor_;           // per face: the least scaled Jacobian it may reach
@@ -85,8 +80,9 @@ class Relaxer {
   std::vector<SurfacePoint> trial_center_;       // per incident quad of the vertex being moved
 };
 
-Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o)
-    : quads_(quads), input_(input), s_(s), options_(o), surface_(input),
+Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o,
+                 const Eigen::VectorXd* sizing)
+    : quads_(quads), input_(input), s_(s), options_(o), surface_(input, kCellFraction * s),
       curves_(feature_curves(input, o.feature_angle_deg)) {
   const double l = o.reference_length > 0 ? o.reference_length : s;
   energy_.inverse_length2 = 1.0 / (l * l);
@@ -97,6 +93,10 @@ Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const Re
   for (size_t v = 0; v < original_.size(); ++v) original_[v] = quads.vertices.row(Eigen::Index(v)).transpose();
   pos_ = original_;
   build_incidence();
+  // The sizing field at the input face under each vertex, else the reference length.
+  target_length_.assign(pos_.size(), l);
+  if (sizing && sizing->size() > 0)
+    for (size_t v = 0; v < pos_.size(); ++v) target_length_[v] = (*sizing)[Eigen::Index(where_[v].face)];
 }
 
 void Relaxer::build_incidence() {
@@ -111,7 +111,7 @@ void Relaxer::build_incidence() {
   std::vector<Eigen::Vector3d> input_normal(pos_.size());
   for (size_t v = 0; v < pos_.size(); ++v) {
     where_[v] = surface_.closest(pos_[v]);
-    input_normal[v] = face_normal(input_, where_[v].face);
+    input_normal[v] = surface_.normal(where_[v].face);
   }
   double worst = 0;
   for (size_t q = 0; q < nf; ++q) {
@@ -195,6 +195,8 @@ int Relaxer::count_folded_corners() const {
 double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen::Vector3d* grad) const {
   CornerEnergyParameters p = energy_;
   p.epsilon = eps;
+  // The size term helps untangling find room; shape improvement mostly asks for right angles.
+  if (!(eps > 0)) p.size_weight = options_.smoothing_size_weight;
   double e = 0;
   if (grad) grad->setZero();
   for (const Incidence& in : incident_[size_t(v)]) {
@@ -204,6 +206,8 @@ double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen:
       const Eigen::Vector3d a = corner_point(in.quad, j, v, x), b = corner_point(in.quad, j + 1, v, x),
                             c = corner_point(in.quad, j + 3, v, x);
       Eigen::Vector3d g1, g2;
+      const double l = target_length_[size_t(quads_.faces[size_t(in.quad)][size_t(j & 3)])];
+      p.inverse_length2 = 1.0 / (l * l);
       const double f = corner_energy(b - a, c - a, n, p, grad ? &g1 : nullptr, grad ? &g2 : nullptr);
       if (!std::isfinite(f)) return f;
       e += f;
@@ -224,7 +228,7 @@ bool Relaxer::center_within_limit(int q, int v, const Eigen::Vector3d& x, Surfac
   for (int i = 0; i < 4; ++i) c += 0.25 * corner_point(q, i, v, x);
   hint = center_where_[size_t(q)];
   if (surface_.distance_to_face(c, hint) <= deviation_limit_[size_t(q)]) return true;
-  hint = surface_.closest(c, hint);
+  hint = surface_.closest_near(c, hint);
   return (hint.position - c).norm() <= deviation_limit_[size_t(q)];
 }
 
@@ -253,7 +257,7 @@ Eigen::Vector3d Relaxer::project(int v, const Eigen::Vector3d& y, double reach, 
     *where = SurfacePoint{};
     return p.position;
   }
-  *where = surface_.closest(y, where_[size_t(v)]);
+  *where = surface_.closest_near(y, where_[size_t(v)]);
   return where->position;
 }
 
@@ -315,8 +319,7 @@ bool Relaxer::relax_vertex(int v, double eps) {
   Eigen::Matrix<double, 3, 2> basis;
   const int dims = tangent_basis(v, basis);
   if (dims == 0) return false;
-  const Eigen::Vector3d x = pos_[size_t(v)];
-  const double e0 = local_energy(v, x, eps, nullptr);
+  const double e0 = local_energy(v, pos_[size_t(v)], eps, nullptr);
   if (!std::isfinite(e0)) return false;
   const Eigen::Vector3d d = newton_direction(v, eps, basis, dims);
   if (!(d.norm() > 0)) return false;
@@ -324,6 +327,13 @@ bool Relaxer::relax_vertex(int v, double eps) {
   // extraction (the distance to the input is the extraction's).
   const double bound = (eps > 0 ? options_.max_displacement
                                 : std::min(options_.max_displacement, options_.smoothing_displacement)) * s_;
+  return try_step(v, d, bound, eps, e0);
+}
+
+// Move v along d, halving the step until the projected position lowers the corner energy below
+// e0 and is acceptable; true if it moved.
+bool Relaxer::try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0) {
+  const Eigen::Vector3d x = pos_[size_t(v)];
   double t = 1.0;
   for (int k = 0; k < kHalvings; ++k, t *= 0.5) {
     int segment = roles_.segment[size_t(v)];
@@ -408,7 +418,7 @@ void check_options(double s, const RelaxOptions& o) {
   if (!(o.max_displacement >= 0) || !(o.smoothing_displacement >= 0))
     throw InputError("relax: the displacement bounds must be >= 0");
   if (!(o.keep_jacobian >= -1 && o.keep_jacobian <= 1)) throw InputError("relax: keep_jacobian must be in [-1, 1]");
-  if (!(o.size_weight >= 0)) throw InputError("relax: the size weight must be >= 0");
+  if (!(o.size_weight >= 0) || !(o.smoothing_size_weight >= 0)) throw InputError("relax: the size weights must be >= 0");
   if (!(o.aspect_weight >= 0 && o.aspect_weight <= 1)) throw InputError("relax: the aspect weight must be in [0, 1]");
   if (!(o.deviation_share >= 0)) throw InputError("relax: the deviation share must be >= 0");
   if (!(o.feature_angle_deg > 0 && o.feature_angle_deg <= 180)) throw InputError("relax: the feature angle must be in (0, 180]");
@@ -418,14 +428,22 @@ void check_options(double s, const RelaxOptions& o) {
 }  // namespace
 
 QuadMesh relax_quads(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& options,
-                     const Progress& progress, RelaxStats* stats) {
+                     const Progress& progress, RelaxStats* stats, const Eigen::VectorXd& face_sizing) {
   check_options(s, options);
+  if (face_sizing.size() != 0) {
+    if (face_sizing.size() != Eigen::Index(input.n_faces()))
+      throw InputError("relax: the sizing field has " + std::to_string(face_sizing.size()) + " values for " +
+                       std::to_string(input.n_faces()) + " faces");
+    if (!(face_sizing.minCoeff() > 0) || !face_sizing.allFinite())
+      throw InputError("relax: the sizing field must be positive and finite");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   RelaxStats local;
   RelaxStats& st = stats ? *stats : local;
   st = RelaxStats{};
-  Relaxer relaxer(quads, input, s, options);
+  Relaxer relaxer(quads, input, s, options, &face_sizing);
+  st.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   QuadMesh out = relaxer.run(progress, st);
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   st.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;

@@ -7,7 +7,7 @@
 //! one damped Newton step of the sum of corner energies (corner_energy.h) of the corners that the
 //! vertex belongs to, in its tangent plane (surface vertices) or along its curve (feature and
 //! boundary vertices, feature_curves.h), then projects the vertex back onto the input triangles
-//! (lq/metrics/surface_projector.h) or onto its curve. A trial position is accepted only if
+//! by a walk from where it was (input_surface.h: it stays on its own sheet) or onto its curve. A trial position is accepted only if
 //!  - the energy decreases (eps = 0 is a barrier: a valid corner never folds),
 //!  - it stays within max_displacement * s of the vertex's original position (untangling steps),
 //!    or within min(max_displacement, smoothing_displacement) * s (steps of valid neighbourhoods),
@@ -30,12 +30,13 @@ namespace lq::relax {
 
 //! \brief Options of relax_quads(); each default is the one lq-relax --help shows.
 struct RelaxOptions {
-  int max_sweeps = 10;             //!< bound on the Gauss-Seidel sweeps over all vertices
+  int max_sweeps = 30;             //!< bound on the Gauss-Seidel sweeps over all vertices
   double max_displacement = 0.5;   //!< largest distance of a vertex from its original position, fraction of s
   //! The same bound for steps of vertices whose corners are all valid (not untangling), fraction of s
-  double smoothing_displacement = 0.3;
+  double smoothing_displacement = 0.4;
   double keep_jacobian = 0.5;      //!< a quad may lose scaled Jacobian down to this (never below its input value nor the input's minimum)
-  double size_weight = 0.05;       //!< weight of the size term (edge length s) against the shape term (right angles)
+  double size_weight = 0.05;       //!< weight of the size term (edge length s) against the shape term (right angles), untangling
+  double smoothing_size_weight = 0.01;  //!< the same weight for steps of vertices whose corners are all valid
   double aspect_weight = 0.0;      //!< share of the shape term that also asks for equal edges at a corner
   //! A quad's centre may get as far from the input surface as it was in the input, or this share
   //! of the largest such distance over the input quads, not farther (keeps the Hausdorff distance).
@@ -58,6 +59,7 @@ struct RelaxStats {
   int low_quads = 0;         //!< quads left with a scaled Jacobian below 0.2
   int low_quads_forced = 0;  //!< of those, quads with a fixed vertex or a vertex in at most 2 faces
   bool converged = false;    //!< the last sweep moved no vertex by more than 1e-3 s
+  double setup_seconds = 0;  //!< of `seconds`: the set-up on the input (closest-point search, curves, roles)
   double seconds = 0;        //!< wall time of the relaxation (without reading and quality figures)
   double cpu_seconds = 0;    //!< processor time of the same (single-threaded: wall time on an idle machine)
 };
@@ -68,8 +70,12 @@ struct RelaxStats {
 //! \param[in] input the triangle mesh the quads were extracted from.
 //! \param[in] s target edge length, model units (> 0).
 //! \return the same faces, vertices moved.
-//! \throw InputError if s <= 0 or an option is out of range.
+//! \param[in] face_sizing optional S(f), one positive target edge length per input face (model
+//!   units): each vertex's corners then aim at S of the input face under it instead of the
+//!   reference length (the size term; the shape term does not depend on it). Bounds stay in s.
+//! \throw InputError if s <= 0, an option is out of range or the sizing does not fit the input.
 QuadMesh relax_quads(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& options = {},
-                     const Progress& progress = {}, RelaxStats* stats = nullptr);
+                     const Progress& progress = {}, RelaxStats* stats = nullptr,
+                     const Eigen::VectorXd& face_sizing = Eigen::VectorXd());
 
 }  // namespace lq::relax
