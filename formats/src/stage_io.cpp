@@ -44,15 +44,24 @@ void add_input(nlohmann::json& sidecar, const std::string& path) {
 
 void write_stage(const std::string& ply_path, const StageFile& file, nlohmann::json sidecar, bool ascii,
                  const std::vector<std::string>& warnings) {
-  const std::string bytes = serialize_ply(file.ply(), ascii);
-  sidecar["outputs"] = nlohmann::json::array({{{"path", std::filesystem::path(ply_path).filename().string()},
-                                               {"sha256", sha256_hex(bytes)}}});
+  write_stage_outputs(sidecar_path(ply_path), std::move(sidecar), {{ply_path, serialize_ply(file.ply(), ascii)}},
+                      warnings);
+}
+
+void write_stage_outputs(const std::string& sidecar_file, nlohmann::json sidecar, const std::vector<StageOutput>& outputs,
+                         const std::vector<std::string>& warnings) {
+  sidecar["outputs"] = nlohmann::json::array();
+  for (const StageOutput& o : outputs)
+    sidecar["outputs"].push_back(
+        {{"path", std::filesystem::path(o.path).filename().string()}, {"sha256", sha256_hex(o.bytes)}});
   for (const auto& w : warnings) sidecar["warnings"].push_back(w);
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char stamp[32];
   std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   sidecar["created_utc"] = stamp;
-  write_files_atomically({{sidecar_path(ply_path), sidecar.dump(2) + "\n"}, {ply_path, bytes}});
+  std::vector<std::pair<std::string, std::string>> files = {{sidecar_file, sidecar.dump(2) + "\n"}};
+  for (auto o = outputs.rbegin(); o != outputs.rend(); ++o) files.emplace_back(o->path, o->bytes);
+  write_files_atomically(files);
 }
 
 std::string read_file(const std::string& path) {

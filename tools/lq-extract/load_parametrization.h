@@ -7,7 +7,7 @@
 
 #include "lq/formats/stage_file.h"
 #include "lq/mesh/mesh_types.h"
-#include "lq/param/parametrization.h"
+#include "lq/mesh/parametrization.h"
 #include "lq/util/progress.h"
 
 namespace lq {

@@ -2,7 +2,6 @@
 // per-corner texture coordinates in grid units), writes NAME.quads.obj, NAME.quads.ply and
 // NAME.quads.json (the quality figures).
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 
 #include "cli/run_tool.h"
@@ -13,9 +12,9 @@
 #include "lq/formats/edge_length_by_sizing_json.h"
 #include "lq/formats/extract_stats_json.h"
 #include "lq/formats/quality_json.h"
-#include "lq/formats/sha256.h"
+#include "lq/formats/quads_stage.h"
 #include "lq/formats/stage_io.h"
-#include "lq/formats/write_polygon_mesh.h"
+#include "lq/formats/stage_properties.h"
 #include "lq/metrics/edge_length_by_sizing.h"
 #include "lq/metrics/quality_report.h"
 #include "lq/util/errors.h"
@@ -50,10 +49,7 @@ int main(int argc, char** argv) {
   cli::add_common_flags(app, ctx);
 
   return cli::run_tool(app, argc, argv, ctx, [&] {
-    namespace fs = std::filesystem;
-    if (fs::path(output).extension() != ".obj") throw InputError("--output must end in .obj (e.g. NAME.quads.obj)");
-    const std::string ply_path = fs::path(output).replace_extension(".ply").string();
-    const std::string json_path = fs::path(output).replace_extension(".json").string();
+    formats::quads_paths(output);  // refuses an output that does not end in .obj
     formats::check_writable(output);
 
     ctx.current_file = input;
@@ -77,16 +73,12 @@ int main(int argc, char** argv) {
                 quality.input.genus, quality.output.genus, quality.input.closed});
     for (const auto& w : verdict) std::cerr << "lq-extract: warning: " << w << "\n";  // also with -q
 
-    const std::string ply = formats::polygon_ply_bytes(quads, "lq.quads/1", ascii);
-    const std::string obj = formats::obj_bytes(quads, "lodquad lq-extract " + std::string(LQ_VERSION) + " from " + input);
-    nlohmann::json side = formats::new_sidecar("lq.quads/1", ctx.tool(), ctx.argv(), in.upstream);
+    nlohmann::json side = formats::new_sidecar(formats::kQuadsSchema.text(), ctx.tool(), ctx.argv(), in.upstream);
     side["parameters"]["target_edge_length"] = s;
     side["parameters"]["extract"] = {{"quads_only", quads_only}, {"merge_fold_copies", !no_merge},
                                      {"grid_unit", s}, {"max_copy_distance", options.max_copy_distance},
                                      {"input_kind", is_uv_obj(input) ? "uv obj" : "param stage"}};
     formats::add_input(side, input);
-    side["outputs"] = {{{"path", fs::path(output).filename().string()}, {"sha256", formats::sha256_hex(obj)}},
-                       {{"path", fs::path(ply_path).filename().string()}, {"sha256", formats::sha256_hex(ply)}}};
     const char* s_source = in.s > 0 ? (grid_unit > 0 ? "--grid-unit" : "param sidecar") : "estimated from the map";
     side["stats"] = formats::quality_json(quality, s, s_source);
     side["stats"]["extraction"] = formats::extract_stats_json(stats);
@@ -97,11 +89,11 @@ int main(int argc, char** argv) {
     }
     side["stats"]["seconds_quality"] = quality_s;
     side["stats"]["seconds"] = stats.time_s;
-    side["stats"]["warnings"] = nlohmann::json::array();
-    for (const auto& w : ctx.warnings()) side["warnings"].push_back(w);
-    for (const auto& w : verdict) side["stats"]["warnings"].push_back(w), side["warnings"].push_back(w);
-    // The sidecar first, the .obj (the make target) last.
-    formats::write_files_atomically({{json_path, side.dump(2) + "\n"}, {ply_path, ply}, {output, obj}});
+    side["stats"]["warnings"] = verdict;
+    std::vector<std::string> warnings = ctx.warnings();
+    warnings.insert(warnings.end(), verdict.begin(), verdict.end());
+    formats::write_quads_stage(output, quads, side, ascii,
+                               "lodquad lq-extract " + std::string(LQ_VERSION) + " from " + input, warnings);
     ctx.info(std::to_string(quality.quads) + " quads, " + std::to_string(quality.other_faces) + " other faces, genus " +
              std::to_string(quality.input.genus) + " -> " + std::to_string(quality.output.genus) + ", " +
              std::to_string(quality.output.irregular_vertices) + " irregular vertices, " +

@@ -6,7 +6,11 @@
 #include "lq/field/compute_cross_field.h"
 #include "lq/formats/atomic_file.h"
 #include "lq/formats/read_edge_list.h"
+#include "lq/formats/field_stage.h"
+#include "lq/formats/field_stats_json.h"
+#include "lq/formats/normals_stage.h"
 #include "lq/formats/stage_io.h"
+#include "lq/formats/stage_properties.h"
 #include "lq/util/errors.h"
 
 namespace {
@@ -81,13 +85,10 @@ int main(int argc, char** argv) {
     if (!(cone_spacing >= 0) || !std::isfinite(cone_spacing)) throw InputError("--cone-spacing must be >= 0");
 
     ctx.current_file = input;
-    const formats::LoadedStage in = formats::read_stage(input, "lq.normals", 1, ctx.warning_sink());
-    const TriMesh mesh = formats::stage_mesh(in.file);
-    const Eigen::MatrixX3d normals = in.file.columns(formats::Element::Face, {"lq_nx", "lq_ny", "lq_nz"});
-    for (Eigen::Index f = 0; f < normals.rows(); ++f)
-      if (!(std::abs(normals.row(f).norm() - 1) < 1e-6))
-        throw InputError("face " + std::to_string(f) + ": filtered normal is not a unit vector");
-    const nlohmann::json up = in.parameters();
+    const formats::NormalsStage in = formats::read_normals_stage(input, ctx.warning_sink());
+    const TriMesh& mesh = in.mesh;
+    const Eigen::MatrixX3d& normals = in.normals;
+    const nlohmann::json up = in.source.parameters();
     if (sigma < 0) sigma = up.value("sigma", 0.0);
 
     FieldOptions options;
@@ -120,35 +121,7 @@ int main(int argc, char** argv) {
       throw SolverError("index sum " + std::to_string(stats.index_sum_quarters / 4.0) +
                         " differs from the Euler characteristic " + std::to_string(stats.euler_characteristic));
 
-    formats::StageFile file("lq.field/1", mesh);
-    file.add_columns(formats::Element::Face, {"lq_nx", "lq_ny", "lq_nz"}, normals, formats::PlyType::Float64);
-    if (in.file.has(formats::Element::Face, "lq_sizing"))
-      file.add_columns(formats::Element::Face, {"lq_sizing"}, in.file.columns(formats::Element::Face, {"lq_sizing"}),
-                       formats::PlyType::Float64);
-    file.add_columns(formats::Element::Face, {"lq_cross_x", "lq_cross_y", "lq_cross_z"}, field.direction(),
-                     formats::PlyType::Float64);
-    Eigen::VectorXd constrained(mesh.n_faces());
-    for (Eigen::Index f = 0; f < constrained.size(); ++f) constrained[f] = field.constrained.empty() ? 0 : field.constrained[f];
-    file.add_columns(formats::Element::Face, {"lq_constrained"}, constrained, formats::PlyType::UInt8);
-    Eigen::VectorXd index = Eigen::VectorXd::Zero(mesh.n_vertices());
-    nlohmann::json singular = nlohmann::json::array();
-    for (const Singularity& s : field.singularities) {
-      index[s.vertex] = s.quarters;
-      const auto p = mesh.point(VertexHandle(s.vertex));
-      singular.push_back({{"vertex", s.vertex}, {"index", s.quarters / 4.0}, {"position", {p[0], p[1], p[2]}}});
-    }
-    file.add_columns(formats::Element::Vertex, {"lq_index"}, index, formats::PlyType::Int8);
-    file.set_edges(formats::edge_vertex_pairs(mesh));
-    Eigen::VectorXd jumps(mesh.n_edges());
-    // Raw jumps, not reduced mod 4: the index formula (§4.5) sums them.
-    for (Eigen::Index e = 0; e < jumps.size(); ++e) {
-      if (std::abs(field.period_jump[e]) > 127) throw SolverError("period jump out of range on edge " + std::to_string(e));
-      jumps[e] = field.period_jump[e];
-    }
-    file.add_columns(formats::Element::Edge, {"lq_period_jump"}, jumps, formats::PlyType::Int8);
-    Eigen::VectorXd feature = Eigen::VectorXd::Zero(mesh.n_edges());
-    for (size_t e = 0; e < field.feature_edge.size(); ++e) feature[Eigen::Index(e)] = field.feature_edge[e];
-    file.add_columns(formats::Element::Edge, {"lq_feature"}, feature, formats::PlyType::UInt8);
+    const formats::StageFile file = formats::field_stage_file(mesh, normals, in.sizing, field);
 
     nlohmann::json params = up;  // forward the normals' parameters (s, σ, sizing) for later stages
     params["field"] = {{"weights", weights}, {"alignment", alignment}, {"feature_angle_deg", feature_angle},
@@ -156,32 +129,11 @@ int main(int argc, char** argv) {
                        {"curvature_radius", curvature_radius}, {"boundary_alignment", !no_boundary},
                        {"solver", solver}, {"round_per_step", per_step}, {"sigma", sigma},
                        {"boundary_sigma", boundary_sigma}, {"cone_spacing", cone_spacing}, {"strict", strict}};
-    nlohmann::json side = formats::new_sidecar("lq.field/1", ctx.tool(), ctx.argv(), params);
+    nlohmann::json side = formats::new_sidecar(formats::kFieldSchema.text(), ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);
     if (!features.empty()) formats::add_input(side, features);
-    nlohmann::json by_index = nlohmann::json::object();
-    for (const auto& [q, n] : stats.singularities_by_quarters) by_index[std::to_string(q / 4.0)] = n;
-    side["stats"] = {{"vertices", stats.vertices}, {"edges", stats.edges}, {"faces", stats.faces},
-                     {"boundary_loops", stats.boundary_loops}, {"euler_characteristic", stats.euler_characteristic},
-                     {"singularity_count", stats.singularities}, {"singularities_by_index", by_index},
-                     {"boundary_singularities", stats.boundary_singularities},
-                     {"boundary_corners", stats.boundary_corners},
-                     {"index_sum", stats.index_sum_quarters / 4.0},
-                     {"effective_euler_characteristic", stats.effective_euler_characteristic},
-                     {"worst_index_deviation", stats.worst_index_deviation},
-                     {"constrained_faces", stats.constrained_faces}, {"boundary_faces", stats.boundary_faces},
-                     {"feature_faces", stats.feature_faces}, {"curvature_faces", stats.curvature_faces},
-                     {"feature_edges", stats.feature_edges}, {"integer_variables", stats.integer_variables},
-                     {"fixed_jumps", stats.fixed_jumps}, {"rounding_steps", stats.rounding_steps},
-                     {"solver_iterations", stats.solver_iterations}, {"energy", stats.energy},
-                     {"max_deviation_rad", stats.max_deviation}, {"seconds_setup", stats.seconds_setup},
-                     {"seconds_alignment", stats.seconds_alignment}, {"seconds_solve", stats.seconds_solve},
-                     {"seconds_index", stats.seconds_index}, {"seconds", stats.seconds_total},
-                     {"cone_spacing_model_units", stats.spacing}, {"cone_pairs_found", stats.cone_pairs_found},
-                     {"cones_cancelled", stats.cones_cancelled}, {"cones_moved", stats.cones_moved},
-                     {"nearest_cone_min", stats.nearest_cone_min}, {"nearest_cone_median", stats.nearest_cone_median},
-                     {"cones_below_spacing", stats.cones_below_spacing},
-                     {"singularities", singular}};
+    side["stats"] = formats::field_stats_json(stats);
+    side["stats"]["singularities"] = formats::singularities_json(mesh, field);
     const std::vector<std::string> problems = field_problems(stats);
     for (const std::string& m : problems) {
       if (ctx.quiet) std::cerr << "lq-field: warning: " << m << "\n";  // a broken result says so even with -q

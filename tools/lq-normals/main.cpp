@@ -6,7 +6,10 @@
 #include "lq/formats/read_mesh.h"
 #include "lq/formats/read_sizing.h"
 #include "lq/formats/atomic_file.h"
+#include "lq/formats/normals_stage.h"
+#include "lq/formats/normals_stats_json.h"
 #include "lq/formats/stage_io.h"
+#include "lq/formats/stage_properties.h"
 #include "lq/mesh/face_geometry.h"
 #include "lq/normals/filter_normals.h"
 #include "lq/util/errors.h"
@@ -109,9 +112,7 @@ int main(int argc, char** argv) {
     ctx.current_file = input;
     const NormalFilterResult r = filter_normals(in.mesh, options, ctx.progress());
 
-    formats::StageFile file("lq.normals/1", in.mesh);
-    file.add_columns(formats::Element::Face, {"lq_nx", "lq_ny", "lq_nz"}, r.normals, formats::PlyType::Float64);
-    if (S.size()) file.add_columns(formats::Element::Face, {"lq_sizing"}, S, formats::PlyType::Float64);
+    const formats::StageFile file = formats::normals_stage_file(in.mesh, r.normals, S);
     nlohmann::json params = {{"target_edge_length", s},
                              {"sigma", options.sigma},
                              {"radius", options.radius_factor * options.sigma},
@@ -125,35 +126,10 @@ int main(int argc, char** argv) {
                              {"merge_duplicate_vertices", merge},
                              {"merge_coincident_vertices", !keep_coincident},
                              {"repair_non_manifold", repair}};
-    nlohmann::json side = formats::new_sidecar("lq.normals/1", ctx.tool(), ctx.argv(), params);
+    nlohmann::json side = formats::new_sidecar(formats::kNormalsSchema.text(), ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);
     if (!sizing.empty()) formats::add_input(side, sizing);
-    side["stats"] = {{"vertices", in.mesh.n_vertices()},
-                     {"faces", in.mesh.n_faces()},
-                     {"bbox_diagonal", diagonal},
-                     {"euler_characteristic", in.report.euler_characteristic},
-                     {"components", in.report.components},
-                     {"boundary_loops", in.report.boundary_loops},
-                     {"input_report", {{"format", in.report.format},
-                                       {"polygons_triangulated", in.report.polygons_triangulated},
-                                       {"faces_removed_degenerate", in.report.faces_removed_degenerate},
-                                       {"unreferenced_vertices_dropped", in.report.unreferenced_vertices_dropped},
-                                       {"duplicate_vertices", in.report.duplicate_vertices},
-                                       {"duplicate_vertices_merged", in.report.duplicate_vertices_merged},
-                                       {"coincident_vertices_merged", in.report.coincident_vertices_merged},
-                                       {"zero_area_faces", in.report.zero_area_faces},
-                                       {"faces_reoriented", in.report.faces_reoriented},
-                                       {"vertices_added_by_repair", in.report.vertices_added_by_repair}}},
-                     {"flipped_faces", r.flipped_faces},
-                     {"mean_angle_deg", r.mean_angle_deg},
-                     {"max_angle_deg", r.max_angle_deg},
-                     {"mean_ball_faces", r.mean_ball_faces},
-                     {"mean_cluster_faces", r.mean_cluster_faces},
-                     {"exact_ball_faces", r.exact_ball_faces},
-                     {"degenerate_faces", r.degenerate_faces},
-                     {"fallback_faces", r.fallback_faces},
-                     {"threads_used", r.threads},
-                     {"seconds", r.seconds}};
+    side["stats"] = formats::normals_stats_json(in, diagonal, r);
     formats::write_stage(output, file, side, ascii, ctx.warnings());
     ctx.info("σ = " + std::to_string(options.sigma) + ", " + std::to_string(in.mesh.n_faces()) + " faces, " +
              std::to_string(r.flipped_faces) + " fold-overs, mean angle " + std::to_string(r.mean_angle_deg) +

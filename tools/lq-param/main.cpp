@@ -7,51 +7,14 @@
 #include "cli/run_tool.h"
 #include "lq/formats/atomic_file.h"
 #include "lq/formats/read_edge_list.h"
+#include "lq/formats/field_stage.h"
+#include "lq/formats/param_stage.h"
+#include "lq/formats/param_stats_json.h"
 #include "lq/formats/stage_io.h"
+#include "lq/formats/stage_properties.h"
 #include "lq/param/compute_parametrization.h"
 #include "lq/param/feature_constraints.h"
 #include "lq/util/errors.h"
-
-namespace {
-
-//! The cross field of a field stage file, in the core's terms: w0 becomes the reference (θ = 0).
-lq::CrossField field_from_stage(const lq::formats::StageFile& file, const lq::TriMesh& mesh) {
-  using lq::formats::Element;
-  lq::CrossField field;
-  field.normals = file.columns(Element::Face, {"lq_nx", "lq_ny", "lq_nz"});
-  field.reference = file.columns(Element::Face, {"lq_cross_x", "lq_cross_y", "lq_cross_z"});
-  field.theta = Eigen::VectorXd::Zero(mesh.n_faces());
-  for (Eigen::Index f = 0; f < field.reference.rows(); ++f) {
-    const Eigen::Vector3d w = field.reference.row(f), n = field.normals.row(f);
-    if (!(std::abs(w.norm() - 1) < 1e-6 && std::abs(w.dot(n)) < 1e-6))
-      throw lq::InputError("face " + std::to_string(f) + ": the cross is not a unit vector in the filtered tangent plane");
-  }
-  const Eigen::MatrixX2i pairs = file.edges();
-  if (pairs.rows() != Eigen::Index(mesh.n_edges()))
-    throw lq::InputError("edge element has " + std::to_string(pairs.rows()) + " edges, the mesh has " +
-                         std::to_string(mesh.n_edges()));
-  std::vector<char> reversed;
-  const std::vector<int> edge = lq::formats::match_edges(mesh, pairs, reversed, "");
-  const Eigen::VectorXd jumps = file.columns(Element::Edge, {"lq_period_jump"});
-  field.period_jump.assign(mesh.n_edges(), 0);
-  for (size_t k = 0; k < edge.size(); ++k) field.period_jump[edge[k]] = reversed[k] ? -int(jumps[k]) : int(jumps[k]);
-  const Eigen::VectorXd index = file.columns(Element::Vertex, {"lq_index"});
-  for (Eigen::Index v = 0; v < index.size(); ++v)
-    if (index[v] != 0) field.singularities.push_back({int(v), int(index[v])});
-  if (file.has(Element::Edge, "lq_feature")) {
-    const Eigen::VectorXd feature = file.columns(Element::Edge, {"lq_feature"});
-    field.feature_edge.assign(mesh.n_edges(), 0);
-    for (size_t k = 0; k < edge.size(); ++k) field.feature_edge[edge[k]] = feature[k] != 0;
-  }
-  field.constrained.assign(mesh.n_faces(), 0);
-  if (file.has(Element::Face, "lq_constrained")) {
-    const Eigen::VectorXd c = file.columns(Element::Face, {"lq_constrained"});
-    for (Eigen::Index f = 0; f < c.size(); ++f) field.constrained[f] = c[f] != 0;
-  }
-  return field;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace lq;
@@ -90,14 +53,13 @@ int main(int argc, char** argv) {
     if (per_step < 1) throw InputError("--round-per-step must be at least 1");
 
     ctx.current_file = input;
-    const formats::LoadedStage in = formats::read_stage(input, "lq.field", 1, ctx.warning_sink());
-    const TriMesh mesh = formats::stage_mesh(in.file);
-    const CrossField field = field_from_stage(in.file, mesh);
-    const nlohmann::json up = in.parameters();
+    const formats::FieldStage in = formats::read_field_stage(input, ctx.warning_sink());
+    const TriMesh& mesh = in.mesh;
+    const CrossField& field = in.field;
+    const nlohmann::json up = in.source.parameters();
     ParamOptions options;
     options.edge_length = s_opt->count() ? s : up.value("target_edge_length", 0.0);
-    if (in.file.has(formats::Element::Face, "lq_sizing"))
-      options.sizing = in.file.columns(formats::Element::Face, {"lq_sizing"}).col(0);
+    options.sizing = in.sizing;
     if (!(options.edge_length > 0) && options.sizing.size() == 0)
       throw InputError("no target edge length: the sidecar records none; give --target-edge-length");
     options.stiffening_iterations = stiffening;
@@ -143,54 +105,22 @@ int main(int argc, char** argv) {
       param = compute_parametrization(mesh, field, options, ctx.progress(), &stats);
     }
 
-    formats::StageFile file("lq.param/1", mesh);
-    file.add_columns(formats::Element::Face, {"lq_nx", "lq_ny", "lq_nz"}, field.normals, formats::PlyType::Float64);
-    file.add_list(formats::Element::Face, "lq_corner_uv", param.corner_uv, formats::PlyType::Float64);
-    // Forwarded so that lq-extract can compare each quad edge with the length asked where it lies.
-    if (options.sizing.size())
-      file.add_columns(formats::Element::Face, {"lq_sizing"}, options.sizing, formats::PlyType::Float64);
-    Eigen::VectorXd flipped(mesh.n_faces()), seam(mesh.n_edges());
-    for (Eigen::Index f = 0; f < flipped.size(); ++f) flipped[f] = param.flipped[f];
-    for (Eigen::Index e = 0; e < seam.size(); ++e) seam[e] = param.seam[e];
-    file.add_columns(formats::Element::Face, {"lq_flipped"}, flipped, formats::PlyType::UInt8);
-    file.set_edges(formats::edge_vertex_pairs(mesh));
-    file.add_columns(formats::Element::Edge, {"lq_seam"}, seam, formats::PlyType::UInt8);
+    const formats::StageFile file = formats::param_stage_file(mesh, field.normals, param, options.sizing);
 
     nlohmann::json params = up;
     params["target_edge_length"] = options.edge_length;
     params["param"] = {{"target_edge_length", options.edge_length}, {"stiffening", stiffening},
                        {"feature_edges_file", features}, {"feature_edges", options.feature_edges.size()}, {"boundary_alignment", !no_boundary}, {"round_per_step", per_step}, {"repair", !no_repair}, {"separate_cones", separate_cones},
                        {"sizing", options.sizing.size() > 0}};
-    nlohmann::json side = formats::new_sidecar("lq.param/1", ctx.tool(), ctx.argv(), params);
+    nlohmann::json side = formats::new_sidecar(formats::kParamSchema.text(), ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);
     if (!features.empty()) formats::add_input(side, features);
-    if (in.sidecar.is_object() && in.sidecar.contains("stats"))
-      side["field_stats"] = {{"singularity_count", in.sidecar["stats"].value("singularity_count", -1)},
-                             {"index_sum", in.sidecar["stats"].value("index_sum", 0.0)}};
-    side["stats"] = {{"feature_edges_given", features_given}, {"feature_edges_kept", options.feature_edges.size()},
-                     {"vertex_copies", stats.vertex_copies}, {"seam_edges", stats.seam_edges},
-                     {"cut_edges", stats.cut_edges}, {"seam_chains", stats.seam_chains},
-                     {"singularities", stats.singularities}, {"integer_variables", stats.integer_variables},
-                     {"constraints", stats.constraints}, {"rounding_steps", stats.rounding_steps},
-                     {"full_solves", stats.full_solves}, {"energy", stats.energy},
-                     {"relative_energy", stats.relative_energy}, {"relaxed_energy", stats.relaxed_energy},
-                     {"flipped", stats.flipped}, {"flipped_intended", stats.flipped_intended},
-                     {"flipped_other", stats.flipped_other}, {"reversed_crosses", stats.reversed_crosses},
-                     {"max_constraint_residual", stats.max_constraint_residual}, {"uv_extent", stats.uv_extent},
-                     {"stiffening_done", stats.stiffening_done}, {"degenerate", stats.degenerate},
-                     {"degenerate_faces", stats.degenerate_faces}, {"pinned_variables", stats.pinned_variables},
-                     {"nearby_cone_pairs", stats.nearby_cone_pairs}, {"cones_on_one_point", stats.cones_on_one_point},
-                     {"cone_rejections", stats.cone_rejections}, {"warnings", stats.warnings},
-                     {"seconds_setup", stats.seconds_setup}, {"seconds_solve", stats.seconds_solve},
-                     {"seconds", stats.seconds},
-                     {"repair_accepted", stats.repair.accepted}, {"repair_bad_before", stats.repair.bad_before},
-                     {"repair_bad_after", stats.repair.bad_after},
-                     {"repair_flipped_other_before", stats.repair.unintended_before},
-                     {"repair_flipped_other_after", stats.repair.unintended_after},
-                     {"repair_rounds", stats.repair.rounds}, {"repair_outer_iterations", stats.repair.outer_iterations},
-                     {"repair_newton_iterations", stats.repair.newton_iterations},
-                     {"repair_region_vertices", stats.repair.region_vertices}, {"repair_epsilon", stats.repair.epsilon},
-                     {"repair_seconds", stats.repair.seconds}};
+    if (in.source.sidecar.is_object() && in.source.sidecar.contains("stats"))
+      side["field_stats"] = {{"singularity_count", in.source.sidecar["stats"].value("singularity_count", -1)},
+                             {"index_sum", in.source.sidecar["stats"].value("index_sum", 0.0)}};
+    side["stats"] = formats::param_stats_json(stats);
+    side["stats"]["feature_edges_given"] = features_given;
+    side["stats"]["feature_edges_kept"] = options.feature_edges.size();
     // A broken result is said even with -q: the figures prove it, and exit 0 would hide it.
     for (const std::string& w : stats.warnings) std::cerr << ctx.tool() << ": warning: " << w << "\n";
     formats::write_stage(output, file, side, ascii, ctx.warnings());

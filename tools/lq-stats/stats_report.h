@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/formats/read_mesh.h"
 #include "lq/metrics/quality_report.h"
 

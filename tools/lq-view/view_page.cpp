@@ -3,6 +3,7 @@
 // page, so what the page reports is what it built.
 #include "view_page.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "lq/formats/read_mesh.h"
+#include "lq/formats/field_stage.h"
+#include "lq/formats/normals_stage.h"
+#include "lq/formats/param_stage.h"
 #include "lq/formats/stage_io.h"
 #include "lq/util/errors.h"
 
@@ -153,14 +157,20 @@ json layer_header(const std::string& path, const nlohmann::json& sidecar) {
   return j;
 }
 
-// Edges whose property `name` is non-zero, as #E' by 2 vertex pairs (seams of the cut graph).
-Eigen::MatrixXi marked_edges(const formats::StageFile& file, const std::string& name) {
-  if (file.count(Element::Edge) == 0 || !file.has(Element::Edge, name)) return Eigen::MatrixXi(0, 2);
-  const Eigen::MatrixX2i E = file.edges();
-  const Eigen::VectorXd mark = file.columns(Element::Edge, {name}).col(0);
-  Eigen::MatrixXi out((mark.array() != 0).count(), 2);
+// The seams of a parametrization as #seams by 2 vertex pairs.
+Eigen::MatrixXi seam_edges(const TriMesh& mesh, const Parametrization& param) {
+  const Eigen::MatrixX2i E = formats::edge_vertex_pairs(mesh);
+  Eigen::MatrixXi out(std::count(param.seam.begin(), param.seam.end(), 1), 2);
   for (Eigen::Index e = 0, k = 0; e < E.rows(); ++e)
-    if (mark(e) != 0) out.row(k++) = E.row(e);
+    if (param.seam[size_t(e)]) out.row(k++) = E.row(e);
+  return out;
+}
+
+// A per-element flag or count as a column for encode_column.
+template <class T>
+Eigen::VectorXd as_column(const std::vector<T>& v) {
+  Eigen::VectorXd out(Eigen::Index(v.size()));
+  for (size_t k = 0; k < v.size(); ++k) out[Eigen::Index(k)] = double(v[k]);
   return out;
 }
 
@@ -231,36 +241,35 @@ std::string view_page(const ViewInputs& in, const ViewAssets& assets, const Warn
   }
   if (!in.normals.empty()) {
     current_file = in.normals;
-    const formats::LoadedStage s = formats::read_stage(in.normals, "lq.normals", 1, warn);
-    check_same_mesh(base, s.file, in.normals);
-    json j = layer_header(in.normals, s.sidecar);
-    normals = s.file.columns(Element::Face, {"lq_nx", "lq_ny", "lq_nz"});
+    const formats::NormalsStage s = formats::read_normals_stage(in.normals, warn);
+    check_same_mesh(base, s.source.file, in.normals);
+    json j = layer_header(in.normals, s.source.sidecar);
+    normals = s.normals;
     j["normals"] = encode_f32(normals);
     layers["normals"] = j;
   }
   if (!in.field.empty()) {
     current_file = in.field;
-    const formats::LoadedStage s = formats::read_stage(in.field, "lq.field", 1, warn);
-    check_same_mesh(base, s.file, in.field);
-    json j = layer_header(in.field, s.sidecar);
-    j["cross"] = encode_f32(s.file.columns(Element::Face, {"lq_cross_x", "lq_cross_y", "lq_cross_z"}));
-    // The second arm is n̂ × w₀ in the filtered tangent plane; without n̂ the page uses the face normal.
-    // Forwarded normals equal to the normals layer's are not sent twice (1.6 MB at 100k faces).
-    if (s.file.has(Element::Face, "lq_nx")) {
-      const Eigen::MatrixXd n = s.file.columns(Element::Face, {"lq_nx", "lq_ny", "lq_nz"});
-      if (normals.size() == 0 || normals != n) j["normals"] = encode_f32(n);
-    }
-    j["index"] = encode_column<std::int8_t>(s.file.columns(Element::Vertex, {"lq_index"}).col(0));
+    const formats::FieldStage s = formats::read_field_stage(in.field, warn);
+    check_same_mesh(base, s.source.file, in.field);
+    json j = layer_header(in.field, s.source.sidecar);
+    j["cross"] = encode_f32(s.field.reference);
+    // The second arm is n̂ × w₀ in the filtered tangent plane. Forwarded normals equal to the
+    // normals layer's are not sent twice.
+    if (normals.size() == 0 || normals != s.field.normals) j["normals"] = encode_f32(s.field.normals);
+    Eigen::VectorXd index = Eigen::VectorXd::Zero(Eigen::Index(s.mesh.n_vertices()));
+    for (const Singularity& v : s.field.singularities) index[v.vertex] = v.quarters;
+    j["index"] = encode_column<std::int8_t>(index);
     layers["field"] = j;
   }
   if (!in.param.empty()) {
     current_file = in.param;
-    const formats::LoadedStage s = formats::read_stage(in.param, "lq.param", 1, warn);
-    check_same_mesh(base, s.file, in.param);
-    json j = layer_header(in.param, s.sidecar);
-    j["uv"] = encode_f32(s.file.list(Element::Face, "lq_corner_uv", 6));
-    j["flipped"] = encode_column<std::uint8_t>(s.file.columns(Element::Face, {"lq_flipped"}).col(0));
-    const Eigen::MatrixXi seams = marked_edges(s.file, "lq_seam");
+    const formats::ParamStage s = formats::read_param_stage(in.param, warn);
+    check_same_mesh(base, s.source.file, in.param);
+    json j = layer_header(in.param, s.source.sidecar);
+    j["uv"] = encode_f32(s.param.corner_uv);
+    j["flipped"] = encode_column<std::uint8_t>(as_column(s.param.flipped));
+    const Eigen::MatrixXi seams = seam_edges(s.mesh, s.param);
     if (seams.rows()) j["seams"] = encode_u32(seams);
     layers["param"] = j;
   }

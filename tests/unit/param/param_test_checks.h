@@ -11,7 +11,7 @@
 #include "lq/mesh/face_geometry.h"
 #include "lq/mesh/mesh_from_soup.h"
 #include "lq/param/cut_mesh.h"
-#include "lq/param/parametrization.h"
+#include "lq/mesh/parametrization.h"
 #include "param_test_fields.h"
 #include "test_meshes.h"
 

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "lq/mesh/mesh_types.h"
-#include "lq/param/parametrization.h"
+#include "lq/mesh/parametrization.h"
 
 namespace lq::formats {
 

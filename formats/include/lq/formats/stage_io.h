@@ -30,6 +30,18 @@ void add_input(nlohmann::json& sidecar, const std::string& path);
 void write_stage(const std::string& ply_path, const StageFile& file, nlohmann::json sidecar, bool ascii,
                  const std::vector<std::string>& warnings = {});
 
+//! \brief One output file of a stage: its path and its bytes.
+struct StageOutput {
+  std::string path;
+  std::string bytes;
+};
+
+//! \brief Record `outputs` (file name and SHA-256, in the given order) and the warnings in the
+//! sidecar, stamp it, and write the sidecar and then the outputs atomically, the first output
+//! (the stage's main file, the make target) last. \throw IoError(Write).
+void write_stage_outputs(const std::string& sidecar_path, nlohmann::json sidecar, const std::vector<StageOutput>& outputs,
+                         const std::vector<std::string>& warnings = {});
+
 //! \brief A stage file as read back, with its sidecar (null when absent).
 struct LoadedStage {
   StageFile file;

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 
 namespace lq::formats {
 

@@ -8,7 +8,7 @@
 //! carries no geometry a quad mesh needs: dropping it and merging the two faces along the path
 //! through it gives one face of n1 + n2 - 4 vertices, so two quads become one quad.
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 
 namespace lq {
 

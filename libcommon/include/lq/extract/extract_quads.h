@@ -38,9 +38,9 @@
 
 #include <Eigen/Core>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
-#include "lq/param/parametrization.h"
+#include "lq/mesh/parametrization.h"
 #include "lq/util/progress.h"
 
 namespace lq {

@@ -20,7 +20,7 @@
 
 #include <Eigen/Core>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 
 namespace lq {
 

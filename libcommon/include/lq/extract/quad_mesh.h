@@ -1,17 +1,5 @@
 #pragma once
 //! \file quad_mesh.h
-//! \brief The polygon mesh lq-extract produces (paper §6).
-
-#include <vector>
-
-#include <Eigen/Core>
-
-namespace lq {
-
-//! \brief A polygon mesh: positions and faces as vertex index lists (counter-clockwise, outward).
-struct QuadMesh {
-  Eigen::MatrixX3d vertices;            //!< #V by 3, model units, on the input surface
-  std::vector<std::vector<int>> faces;  //!< mostly quads; other sizes where extraction failed locally
-};
-
-}  // namespace lq
+//! \brief Kept for includes written before QuadMesh moved to the mesh module; include
+//! "lq/mesh/quad_mesh.h" instead.
+#include "lq/mesh/quad_mesh.h"

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 
 namespace lq {
 

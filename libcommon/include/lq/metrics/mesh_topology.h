@@ -7,7 +7,7 @@
 #include <map>
 #include <vector>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
 
 namespace lq {

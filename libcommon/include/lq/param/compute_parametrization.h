@@ -17,7 +17,7 @@
 
 #include "lq/field/cross_field.h"
 #include "lq/mesh/mesh_types.h"
-#include "lq/param/parametrization.h"
+#include "lq/mesh/parametrization.h"
 #include "lq/param/repair_injectivity.h"
 #include "lq/solver/mixed_integer_solver.h"
 #include "lq/util/progress.h"
@@ -115,7 +115,7 @@ struct ParamStats {
 //! \param[in] options  see ParamOptions; edge_length is required
 //! \param[in] progress optional progress callback (phases "param: ...")
 //! \param[out] stats   optional figures of the run
-//! \return per-corner (u,v) in grid units, cut edges, flipped flags (lq/param/parametrization.h)
+//! \return per-corner (u,v) in grid units, cut edges, flipped flags (lq/mesh/parametrization.h)
 //! \throw InputError if s <= 0 or not finite, if the field's array sizes do not match the mesh,
 //!        if a singularity or feature edge names no element of the mesh, if the singularities do
 //!        not match the period jumps, or if s is so large that the mesh spans less than one quad.

@@ -1,0 +1,41 @@
+#include "lq/formats/field_stats_json.h"
+
+#include <string>
+
+namespace lq::formats {
+
+nlohmann::json field_stats_json(const FieldStats& st) {
+  nlohmann::json by_index = nlohmann::json::object();
+  for (const auto& [q, n] : st.singularities_by_quarters) by_index[std::to_string(q / 4.0)] = n;
+  return {{"vertices", st.vertices}, {"edges", st.edges}, {"faces", st.faces},
+          {"boundary_loops", st.boundary_loops}, {"euler_characteristic", st.euler_characteristic},
+          {"singularity_count", st.singularities}, {"singularities_by_index", by_index},
+          {"boundary_singularities", st.boundary_singularities},
+          {"boundary_corners", st.boundary_corners},
+          {"index_sum", st.index_sum_quarters / 4.0},
+          {"effective_euler_characteristic", st.effective_euler_characteristic},
+          {"worst_index_deviation", st.worst_index_deviation},
+          {"constrained_faces", st.constrained_faces}, {"boundary_faces", st.boundary_faces},
+          {"feature_faces", st.feature_faces}, {"curvature_faces", st.curvature_faces},
+          {"feature_edges", st.feature_edges}, {"integer_variables", st.integer_variables},
+          {"fixed_jumps", st.fixed_jumps}, {"rounding_steps", st.rounding_steps},
+          {"solver_iterations", st.solver_iterations}, {"energy", st.energy},
+          {"max_deviation_rad", st.max_deviation}, {"seconds_setup", st.seconds_setup},
+          {"seconds_alignment", st.seconds_alignment}, {"seconds_solve", st.seconds_solve},
+          {"seconds_index", st.seconds_index}, {"seconds", st.seconds_total},
+          {"cone_spacing_model_units", st.spacing}, {"cone_pairs_found", st.cone_pairs_found},
+          {"cones_cancelled", st.cones_cancelled}, {"cones_moved", st.cones_moved},
+          {"nearest_cone_min", st.nearest_cone_min}, {"nearest_cone_median", st.nearest_cone_median},
+          {"cones_below_spacing", st.cones_below_spacing}};
+}
+
+nlohmann::json singularities_json(const TriMesh& mesh, const CrossField& field) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Singularity& s : field.singularities) {
+    const auto p = mesh.point(VertexHandle(s.vertex));
+    out.push_back({{"vertex", s.vertex}, {"index", s.quarters / 4.0}, {"position", {p[0], p[1], p[2]}}});
+  }
+  return out;
+}
+
+}  // namespace lq::formats

@@ -1,0 +1,31 @@
+#include "lq/formats/param_stats_json.h"
+
+namespace lq::formats {
+
+nlohmann::json param_stats_json(const ParamStats& st) {
+  return {{"vertex_copies", st.vertex_copies}, {"seam_edges", st.seam_edges},
+          {"cut_edges", st.cut_edges}, {"seam_chains", st.seam_chains},
+          {"singularities", st.singularities}, {"integer_variables", st.integer_variables},
+          {"constraints", st.constraints}, {"rounding_steps", st.rounding_steps},
+          {"full_solves", st.full_solves}, {"energy", st.energy},
+          {"relative_energy", st.relative_energy}, {"relaxed_energy", st.relaxed_energy},
+          {"flipped", st.flipped}, {"flipped_intended", st.flipped_intended},
+          {"flipped_other", st.flipped_other}, {"reversed_crosses", st.reversed_crosses},
+          {"max_constraint_residual", st.max_constraint_residual}, {"uv_extent", st.uv_extent},
+          {"stiffening_done", st.stiffening_done}, {"degenerate", st.degenerate},
+          {"degenerate_faces", st.degenerate_faces}, {"pinned_variables", st.pinned_variables},
+          {"nearby_cone_pairs", st.nearby_cone_pairs}, {"cones_on_one_point", st.cones_on_one_point},
+          {"cone_rejections", st.cone_rejections}, {"warnings", st.warnings},
+          {"seconds_setup", st.seconds_setup}, {"seconds_solve", st.seconds_solve},
+          {"seconds", st.seconds},
+          {"repair_accepted", st.repair.accepted}, {"repair_bad_before", st.repair.bad_before},
+          {"repair_bad_after", st.repair.bad_after},
+          {"repair_flipped_other_before", st.repair.unintended_before},
+          {"repair_flipped_other_after", st.repair.unintended_after},
+          {"repair_rounds", st.repair.rounds}, {"repair_outer_iterations", st.repair.outer_iterations},
+          {"repair_newton_iterations", st.repair.newton_iterations},
+          {"repair_region_vertices", st.repair.region_vertices}, {"repair_epsilon", st.repair.epsilon},
+          {"repair_seconds", st.repair.seconds}};
+}
+
+}  // namespace lq::formats
