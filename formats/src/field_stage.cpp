@@ -4,6 +4,7 @@
 
 #include "flag_column.h"
 #include "lq/formats/stage_properties.h"
+#include "typed_stage.h"
 #include "lq/util/errors.h"
 
 namespace lq::formats {
@@ -83,15 +84,12 @@ FieldStage field_stage(const StageFile& file) {
     const Eigen::VectorXd c = file.columns(Element::Face, {property::constrained});
     for (Eigen::Index f = 0; f < c.size(); ++f) field.constrained[f] = c[f] != 0;
   }
-  if (file.has(Element::Face, property::sizing)) out.sizing = file.columns(Element::Face, {property::sizing}).col(0);
+  out.sizing = optional_sizing(file);
   return out;
 }
 
 FieldStage read_field_stage(const std::string& ply_path, const WarningSink& warn) {
-  LoadedStage source = read_stage(ply_path, kFieldSchema.name, kFieldSchema.major, warn);
-  FieldStage out = field_stage(source.file);
-  out.source = std::move(source);
-  return out;
+  return read_typed_stage<FieldStage>(ply_path, kFieldSchema, field_stage, warn);
 }
 
 }  // namespace lq::formats

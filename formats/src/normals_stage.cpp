@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lq/formats/stage_properties.h"
+#include "typed_stage.h"
 #include "lq/util/errors.h"
 
 namespace lq::formats {
@@ -21,15 +22,12 @@ NormalsStage normals_stage(const StageFile& file) {
   for (Eigen::Index f = 0; f < out.normals.rows(); ++f)
     if (!(std::abs(out.normals.row(f).norm() - 1) < 1e-6))
       throw InputError("face " + std::to_string(f) + ": filtered normal is not a unit vector");
-  if (file.has(Element::Face, property::sizing)) out.sizing = file.columns(Element::Face, {property::sizing}).col(0);
+  out.sizing = optional_sizing(file);
   return out;
 }
 
 NormalsStage read_normals_stage(const std::string& ply_path, const WarningSink& warn) {
-  LoadedStage source = read_stage(ply_path, kNormalsSchema.name, kNormalsSchema.major, warn);
-  NormalsStage out = normals_stage(source.file);
-  out.source = std::move(source);
-  return out;
+  return read_typed_stage<NormalsStage>(ply_path, kNormalsSchema, normals_stage, warn);
 }
 
 }  // namespace lq::formats

@@ -2,6 +2,7 @@
 
 #include "flag_column.h"
 #include "lq/formats/stage_properties.h"
+#include "typed_stage.h"
 #include "lq/util/errors.h"
 
 namespace lq::formats {
@@ -36,15 +37,12 @@ ParamStage param_stage(const StageFile& file) {
     const Eigen::VectorXd seam = file.columns(Element::Edge, {property::seam});
     for (size_t k = 0; k < edge.size(); ++k) param.seam[edge[k]] = seam[k] != 0;
   }
-  if (file.has(Element::Face, property::sizing)) out.sizing = file.columns(Element::Face, {property::sizing}).col(0);
+  out.sizing = optional_sizing(file);
   return out;
 }
 
 ParamStage read_param_stage(const std::string& ply_path, const WarningSink& warn) {
-  LoadedStage source = read_stage(ply_path, kParamSchema.name, kParamSchema.major, warn);
-  ParamStage out = param_stage(source.file);
-  out.source = std::move(source);
-  return out;
+  return read_typed_stage<ParamStage>(ply_path, kParamSchema, param_stage, warn);
 }
 
 }  // namespace lq::formats

@@ -103,51 +103,27 @@ size_t min_bytes(const PlyElement& e, bool ascii) {
 
 InputError error(const std::string& what, const std::string& msg) { return InputError(msg); }
 
-}  // namespace
+enum class Format { Ascii, BinaryLE, BinaryBE };
 
-const char* ply_type_name(PlyType type) {
-  switch (type) {
-    case PlyType::Int8: return "char";
-    case PlyType::UInt8: return "uchar";
-    case PlyType::Int16: return "short";
-    case PlyType::UInt16: return "ushort";
-    case PlyType::Int32: return "int";
-    case PlyType::UInt32: return "uint";
-    case PlyType::Float32: return "float";
-    case PlyType::Float64: return "double";
-  }
-  return "?";
-}
+// The header: elements and properties (no values yet), the format, and where the data starts.
+struct PlyHeader {
+  PlyData data;
+  Format format = Format::Ascii;
+  size_t body = 0;
+};
 
-const PlyProperty* PlyElement::find(const std::string& property) const {
-  for (const auto& p : properties)
-    if (p.name == property) return &p;
-  return nullptr;
-}
-
-const PlyElement* PlyData::find(const std::string& element) const {
-  for (const auto& e : elements)
-    if (e.name == element) return &e;
-  return nullptr;
-}
-
-PlyElement* PlyData::find(const std::string& element) {
-  for (auto& e : elements)
-    if (e.name == element) return &e;
-  return nullptr;
-}
-
-PlyData parse_ply(const std::string& bytes, const std::string& what) {
+PlyHeader parse_header(const std::string& bytes, const std::string& what) {
+  PlyHeader h;
   if (bytes.compare(0, 4, "ply\n") != 0 && bytes.compare(0, 5, "ply\r\n") != 0)
     throw error(what, "not a PLY file (no 'ply' magic line)");
   const size_t end = bytes.find("end_header");
   if (end == std::string::npos) throw error(what, "PLY header has no 'end_header'");
-  size_t body = bytes.find('\n', end);
-  if (body == std::string::npos) throw error(what, "PLY header is not terminated by a newline");
-  ++body;
+  h.body = bytes.find('\n', end);
+  if (h.body == std::string::npos) throw error(what, "PLY header is not terminated by a newline");
+  ++h.body;
 
-  PlyData data;
-  enum class Format { Ascii, BinaryLE, BinaryBE } format = Format::Ascii;
+  PlyData& data = h.data;
+  Format& format = h.format;
   bool have_format = false;
   std::istringstream header(bytes.substr(0, end));
   std::string line;
@@ -204,49 +180,52 @@ PlyData parse_ply(const std::string& bytes, const std::string& what) {
     }
   }
   if (!have_format) throw error(what, "PLY header has no format line");
+  return h;
+}
 
-  // The counts must fit in the bytes there are before anything is allocated: a corrupt count
-  // is reported as truncation, not as running out of memory.
-  const size_t available = bytes.size() - body;
+// The counts must fit in the bytes there are before anything is allocated: a corrupt count
+// is reported as truncation, not as running out of memory. Then the columns are allocated
+// (lists get their length from the first element: stage files have fixed-length lists).
+void allocate_checked(PlyData& data, Format format, size_t available, const std::string& what) {
   long double needed = 0;
   for (const auto& e : data.elements) needed += (long double)e.count * min_bytes(e, format == Format::Ascii);
   if (needed > (long double)available + 1)  // + 1: the last ASCII value needs no separator
     throw error(what, "truncated: the header's element counts need at least " +
                           std::to_string((unsigned long long)std::min<long double>(needed, 1e19L)) +
                           " bytes of data, the file has " + std::to_string(available));
-  // Allocate: lists get their length from the first element (stage files have fixed-length lists).
   for (auto& e : data.elements)
     for (auto& p : e.properties) p.values.resize(Eigen::Index(e.count), p.is_list ? 0 : 1);
+}
 
-  if (format == Format::Ascii) {
-    std::istringstream in(bytes.substr(body));
-    for (auto& e : data.elements)
-      for (size_t i = 0; i < e.count; ++i)
-        for (auto& p : e.properties) {
-          auto bad = [&](const std::string& m) {
-            return error(what, m + " in element '" + e.name + "' " + std::to_string(i) + ", property '" + p.name + "'");
-          };
-          if (p.is_list) {
-            long long n = -1;
-            if (!(in >> n) || n < 0) throw bad(in.eof() ? "truncated ASCII data" : "bad list length");
-            if (i == 0) {
-              if ((long double)e.count * (long double)(2 * n + 1) > (long double)available)
-                throw bad("truncated: a list of length " + std::to_string(n) + " on every element needs more data than the file has");
-              p.values.resize(Eigen::Index(e.count), Eigen::Index(n));
-            }
-            if (n != p.values.cols()) throw bad("list of length " + std::to_string(n) + " where " + std::to_string(p.values.cols()) + " expected");
-            for (long long k = 0; k < n; ++k)
-              if (!(in >> p.values(Eigen::Index(i), Eigen::Index(k)))) throw bad(in.eof() ? "truncated ASCII data" : "unparsable number");
-          } else if (!(in >> p.values(Eigen::Index(i), 0))) {
-            throw bad(in.eof() ? "truncated ASCII data" : "unparsable number");
+void read_ascii_body(const std::string& bytes, size_t body, PlyData& data, const std::string& what) {
+  const size_t available = bytes.size() - body;
+  std::istringstream in(bytes.substr(body));
+  for (auto& e : data.elements)
+    for (size_t i = 0; i < e.count; ++i)
+      for (auto& p : e.properties) {
+        auto bad = [&](const std::string& m) {
+          return error(what, m + " in element '" + e.name + "' " + std::to_string(i) + ", property '" + p.name + "'");
+        };
+        if (p.is_list) {
+          long long n = -1;
+          if (!(in >> n) || n < 0) throw bad(in.eof() ? "truncated ASCII data" : "bad list length");
+          if (i == 0) {
+            if ((long double)e.count * (long double)(2 * n + 1) > (long double)available)
+              throw bad("truncated: a list of length " + std::to_string(n) + " on every element needs more data than the file has");
+            p.values.resize(Eigen::Index(e.count), Eigen::Index(n));
           }
+          if (n != p.values.cols()) throw bad("list of length " + std::to_string(n) + " where " + std::to_string(p.values.cols()) + " expected");
+          for (long long k = 0; k < n; ++k)
+            if (!(in >> p.values(Eigen::Index(i), Eigen::Index(k)))) throw bad(in.eof() ? "truncated ASCII data" : "unparsable number");
+        } else if (!(in >> p.values(Eigen::Index(i), 0))) {
+          throw bad(in.eof() ? "truncated ASCII data" : "unparsable number");
         }
-    std::string rest;
-    if (in >> rest) throw error(what, "unexpected data after the last element: '" + rest.substr(0, 40) + "'");
-    return data;
-  }
+      }
+  std::string rest;
+  if (in >> rest) throw error(what, "unexpected data after the last element: '" + rest.substr(0, 40) + "'");
+}
 
-  const bool swap = format == Format::BinaryBE;
+void read_binary_body(const std::string& bytes, size_t body, bool swap, PlyData& data, const std::string& what) {
   size_t pos = body;
   for (auto& e : data.elements)
     for (size_t i = 0; i < e.count; ++i)
@@ -281,7 +260,50 @@ PlyData parse_ply(const std::string& bytes, const std::string& what) {
       }
   if (pos != bytes.size())
     throw error(what, std::to_string(bytes.size() - pos) + " unexpected bytes after the last element");
-  return data;
+}
+
+}  // namespace
+
+const char* ply_type_name(PlyType type) {
+  switch (type) {
+    case PlyType::Int8: return "char";
+    case PlyType::UInt8: return "uchar";
+    case PlyType::Int16: return "short";
+    case PlyType::UInt16: return "ushort";
+    case PlyType::Int32: return "int";
+    case PlyType::UInt32: return "uint";
+    case PlyType::Float32: return "float";
+    case PlyType::Float64: return "double";
+  }
+  return "?";
+}
+
+const PlyProperty* PlyElement::find(const std::string& property) const {
+  for (const auto& p : properties)
+    if (p.name == property) return &p;
+  return nullptr;
+}
+
+const PlyElement* PlyData::find(const std::string& element) const {
+  for (const auto& e : elements)
+    if (e.name == element) return &e;
+  return nullptr;
+}
+
+PlyElement* PlyData::find(const std::string& element) {
+  for (auto& e : elements)
+    if (e.name == element) return &e;
+  return nullptr;
+}
+
+PlyData parse_ply(const std::string& bytes, const std::string& what) {
+  PlyHeader h = parse_header(bytes, what);
+  allocate_checked(h.data, h.format, bytes.size() - h.body, what);
+  if (h.format == Format::Ascii)
+    read_ascii_body(bytes, h.body, h.data, what);
+  else
+    read_binary_body(bytes, h.body, h.format == Format::BinaryBE, h.data, what);
+  return std::move(h.data);
 }
 
 std::string serialize_ply(const PlyData& data, bool ascii) {

@@ -200,13 +200,19 @@ std::uint64_t min_size(const Element& e) {
   return s;
 }
 
-}  // namespace
+// The header: encoding, elements with their properties, where the data starts.
+struct PlyHeader {
+  Encoding encoding = Encoding::Ascii;
+  std::vector<Element> elements;
+  std::string format;       // "PLY <encoding>"
+  std::size_t bytes = 0;    // of the header, end_header's line included
+  std::uint32_t lines = 0;  // of the header
+};
 
-PolygonSoup parse_ply(std::string_view data) {
-  PolygonSoup soup;
-  // ---- header
+PlyHeader parse_header(std::string_view data) {
+  PlyHeader h;
   std::size_t pos = 0;
-  std::uint32_t line_no = 0;
+  std::uint32_t& line_no = h.lines;
   auto next_line = [&](std::string_view& line) {
     if (pos >= data.size()) return false;
     std::size_t e = data.find('\n', pos);
@@ -222,8 +228,8 @@ PolygonSoup parse_ply(std::string_view data) {
   };
   std::string_view line;
   if (!next_line(line) || line != "ply") throw InputError("not a PLY file: it does not start with 'ply'");
-  Encoding enc = Encoding::Ascii;
-  std::vector<Element> elements;
+  Encoding& enc = h.encoding;
+  std::vector<Element>& elements = h.elements;
   bool have_format = false, ended = false;
   while (next_line(line)) {
     const auto tok = split(line);
@@ -241,7 +247,7 @@ PolygonSoup parse_ply(std::string_view data) {
       else
         throw header_error("unknown encoding", line);
       have_format = true;
-      soup.format = "PLY " + std::string(tok[1]);
+      h.format = "PLY " + std::string(tok[1]);
     } else if (tok[0] == "element") {
       Element e;
       e.name = tok.size() == 3 ? std::string(tok[1]) : "";
@@ -277,34 +283,48 @@ PolygonSoup parse_ply(std::string_view data) {
   }
   if (!have_format) throw InputError("PLY header has no 'format' line");
   if (!ended) throw InputError("truncated: the PLY header has no 'end_header'");
-  const std::size_t header_bytes = pos;
+  h.bytes = pos;
+  return h;
 
-  // ---- which properties we need
+}
+
+// The elements and properties the soup is made of.
+struct PlyColumns {
   const Element* vertex = nullptr;
   const Element* face = nullptr;
+  int xyz[3] = {-1, -1, -1};  // vertex property of each coordinate
+  int indices = -1;           // face property vertex_indices
+  bool single_precision = false;
+};
+
+PlyColumns find_columns(const std::vector<Element>& elements) {
+  PlyColumns c;
+  const Element*& vertex = c.vertex;
+  const Element*& face = c.face;
   for (const auto& e : elements) {
     if (e.name == "vertex") vertex = &e;
     if (e.name == "face") face = &e;
     if (e.name == "tristrips" && e.count > 0)
       throw InputError("PLY 'tristrips' element is not supported: unroll the strips into faces");
   }
-  int ix[3] = {-1, -1, -1}, iface = -1;
+  int* ix = c.xyz;
+  int& iface = c.indices;
   if (vertex) {
     for (std::size_t k = 0; k < vertex->props.size(); ++k) {
       const auto& p = vertex->props[k];
-      for (int c = 0; c < 3; ++c)
-        if (p.name == std::string(1, static_cast<char>('x' + c)) && p.count == Type::None)
-          ix[c] = static_cast<int>(k);
+      for (int k3 = 0; k3 < 3; ++k3)
+        if (p.name == std::string(1, static_cast<char>('x' + k3)) && p.count == Type::None)
+          ix[k3] = static_cast<int>(k);
     }
     // Required whatever the count: an element without x y z is not a vertex list, and every
     // later use indexes the properties by them.
-    for (int c = 0; c < 3; ++c)
-      if (ix[c] < 0)
+    for (int k3 = 0; k3 < 3; ++k3)
+      if (ix[k3] < 0)
         throw InputError(std::string("PLY vertex element has no scalar property '") +
-                         static_cast<char>('x' + c) + "'");
-    soup.single_precision = true;
-    for (int c = 0; c < 3; ++c)
-      if (vertex->props[ix[c]].type != Type::F32) soup.single_precision = false;
+                         static_cast<char>('x' + k3) + "'");
+    c.single_precision = true;
+    for (int k3 = 0; k3 < 3; ++k3)
+      if (vertex->props[ix[k3]].type != Type::F32) c.single_precision = false;
   }
   if (face) {
     for (std::size_t k = 0; k < face->props.size(); ++k) {
@@ -317,21 +337,24 @@ PolygonSoup parse_ply(std::string_view data) {
     if (iface >= 0 && !is_integer(face->props[iface].type))
       throw InputError("PLY face property 'vertex_indices' has a non-integer type");
   }
+  return c;
+}
 
-  // ---- the data, element by element, in header order
+// The data, element by element, in header order.
+void read_data(std::string_view data, const PlyHeader& h, const PlyColumns& col, PolygonSoup& soup) {
   std::uint64_t min_total = 0;  // bytes the header implies at least (binary), for messages
-  for (const auto& e : elements) min_total += e.count * min_size(e);
-  const std::size_t available = data.size() - std::min(data.size(), header_bytes);
-  if (enc != Encoding::Ascii && min_total > available)
+  for (const auto& e : h.elements) min_total += e.count * min_size(e);
+  const std::size_t available = data.size() - std::min(data.size(), h.bytes);
+  if (h.encoding != Encoding::Ascii && min_total > available)
     throw InputError("truncated: expected at least " + std::to_string(min_total) +
                      " bytes of vertex/face data (" +
-                     (vertex ? std::to_string(vertex->count) : std::string("0")) + " vertices, " +
-                     (face ? std::to_string(face->count) : std::string("0")) + " faces), the file has " +
+                     (col.vertex ? std::to_string(col.vertex->count) : std::string("0")) + " vertices, " +
+                     (col.face ? std::to_string(col.face->count) : std::string("0")) + " faces), the file has " +
                      std::to_string(available));
-  Reader in(data, header_bytes, enc);
+  Reader in(data, h.bytes, h.encoding);
   auto fail = [&](const Element& e, std::uint64_t i) {
-    if (enc == Encoding::Ascii) {
-      const std::string where = "PLY data line " + std::to_string(line_no + in.line() + 1) + ", " + e.name +
+    if (h.encoding == Encoding::Ascii) {
+      const std::string where = "PLY data line " + std::to_string(h.lines + in.line() + 1) + ", " + e.name +
                                 " " + std::to_string(i);
       if (in.failed_on_token()) return InputError(where + ": not a number: " + quote(in.bad_token()));
       return InputError("truncated: " + where + " (of " + std::to_string(e.count) + ") is missing");
@@ -340,12 +363,12 @@ PolygonSoup parse_ply(std::string_view data) {
                       std::to_string(e.count) + " (file has " + std::to_string(data.size()) + " bytes)");
   };
   std::vector<std::int64_t> idx;
-  for (const auto& e : elements) {
+  for (const auto& e : h.elements) {
     if (e.props.empty()) continue;  // no data, whatever the count says
-    const bool is_vertex = &e == vertex, is_face = &e == face;
+    const bool is_vertex = &e == col.vertex, is_face = &e == col.face;
     if (is_vertex) {
       soup.points.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(e.count, data.size() / 6)));
-      if (enc == Encoding::Ascii) soup.point_lines.reserve(soup.points.capacity());
+      if (h.encoding == Encoding::Ascii) soup.point_lines.reserve(soup.points.capacity());
     }
     if (is_face) {
       const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(e.count, data.size() / 4));
@@ -355,7 +378,7 @@ PolygonSoup parse_ply(std::string_view data) {
     for (std::uint64_t i = 0; i < e.count; ++i) {
       Eigen::Vector3d x(0, 0, 0);
       in.skip_space();
-      const std::uint32_t first_line = line_no + in.line() + 1;
+      const std::uint32_t first_line = h.lines + in.line() + 1;
       for (std::size_t k = 0; k < e.props.size(); ++k) {
         const auto& p = e.props[k];
         double v = 0;
@@ -363,7 +386,7 @@ PolygonSoup parse_ply(std::string_view data) {
           if (!in.value(p.type, v)) throw fail(e, i);
           if (is_vertex)
             for (int c = 0; c < 3; ++c)
-              if (ix[c] == static_cast<int>(k)) x[c] = v;
+              if (col.xyz[c] == static_cast<int>(k)) x[c] = v;
           continue;
         }
         if (!in.value(p.count, v)) throw fail(e, i);
@@ -371,23 +394,34 @@ PolygonSoup parse_ply(std::string_view data) {
           throw InputError(e.name + " " + std::to_string(i) + ": list length " + std::to_string(v) +
                            " is not plausible");
         const auto n = static_cast<std::size_t>(v);
-        const bool keep = is_face && static_cast<int>(k) == iface;
+        const bool keep = is_face && static_cast<int>(k) == col.indices;
         if (keep) idx.resize(n);
         for (std::size_t j = 0; j < n; ++j) {
           if (!in.value(p.type, v)) throw fail(e, i);
           if (keep) idx[j] = std::abs(v) < 9e18 ? static_cast<std::int64_t>(v) : -1;  // -1: out of range
         }
-        if (keep) soup.add_face(idx.data(), n, enc == Encoding::Ascii ? line_no + in.line() + 1 : 0);
+        if (keep) soup.add_face(idx.data(), n, h.encoding == Encoding::Ascii ? h.lines + in.line() + 1 : 0);
       }
       if (is_vertex) {
         soup.points.push_back(x);
-        if (enc == Encoding::Ascii) soup.point_lines.push_back(first_line);
+        if (h.encoding == Encoding::Ascii) soup.point_lines.push_back(first_line);
       }
     }
   }
-  if (enc != Encoding::Ascii && in.pos() < data.size())
+  if (h.encoding != Encoding::Ascii && in.pos() < data.size())
     soup.notes.push_back(std::to_string(data.size() - in.pos()) + " bytes after the PLY data ignored");
-  if (enc == Encoding::Ascii && soup.face_lines.size() != soup.n_faces()) soup.face_lines.clear();
+}
+
+}  // namespace
+
+PolygonSoup parse_ply(std::string_view data) {
+  PolygonSoup soup;
+  const PlyHeader h = parse_header(data);
+  soup.format = h.format;
+  const PlyColumns col = find_columns(h.elements);
+  soup.single_precision = col.single_precision;
+  read_data(data, h, col, soup);
+  if (h.encoding == Encoding::Ascii && soup.face_lines.size() != soup.n_faces()) soup.face_lines.clear();
   return soup;
 }
 

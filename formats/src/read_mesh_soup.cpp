@@ -15,6 +15,7 @@
 #include "lq/formats/read_mesh.h"
 #include "lq/mesh/mesh_from_soup.h"
 #include "lq/util/errors.h"
+#include "lq/util/union_find.h"
 
 namespace lq::formats {
 
@@ -50,19 +51,6 @@ struct Context {
     std::string s = "face " + std::to_string(f);
     if (soup.face_lines.size() == soup.n_faces()) s += " (line " + std::to_string(soup.face_lines[f]) + ")";
     return s;
-  }
-};
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the smallest corner is the root
   }
 };
 
@@ -169,7 +157,7 @@ UnionFind corner_classes(const std::vector<Tri>& T, const std::vector<Side>& s) 
     const int t0 = s[i].tri, t1 = s[i + 1].tri;
     for (int e = 0; e < 2; ++e) {
       const int vertex = T[t0][(s[i].k + e) % 3];
-      uf.unite(corner_at(t0, vertex), corner_at(t1, vertex));
+      uf.unite_keep_smallest(corner_at(t0, vertex), corner_at(t1, vertex));  // the smallest corner is the root
     }
   });
   return uf;

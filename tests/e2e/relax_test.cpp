@@ -172,6 +172,9 @@ struct BadCase {
   std::string name, schema, extra, expect_file, expect_text;
 };
 
+// The case's name, not a byte dump, in test listings and failure messages.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
 class RelaxBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(RelaxBadInput, ExitsThreeNamingTheFileAndWritesNothing) {

@@ -69,6 +69,9 @@ void write_cube_run(const std::string& dir, int n = kN) {
   field.add_columns(Element::Face, {"lq_nx", "lq_ny", "lq_nz"}, N, PlyType::Float64);
   field.add_columns(Element::Face, {"lq_cross_x", "lq_cross_y", "lq_cross_z"}, X, PlyType::Float64);
   field.add_columns(Element::Vertex, {"lq_index"}, index, PlyType::Int8);
+  field.set_edges(lq::formats::edge_vertex_pairs(mesh));  // lq.field/1 keeps a jump per edge
+  field.add_columns(Element::Edge, {"lq_period_jump"}, Eigen::VectorXd::Zero(Eigen::Index(mesh.n_edges())),
+                    PlyType::Int8);
   lq::formats::write_stage(dir + "/cube.field.ply", field, sidecar("lq.field/1", {{"singularities", 8}}), false);
 
   // uv: the side's two other coordinates in grid units (one unit = one quad); seams on the 12

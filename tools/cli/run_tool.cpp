@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <new>
 
@@ -14,6 +15,15 @@
 #include "lq/util/errors.h"
 
 namespace lq::cli {
+
+CurrentFile::CurrentFile(ToolContext& ctx, const std::string& file)
+    : ctx_(ctx), previous_(ctx.current_file), exceptions_(std::uncaught_exceptions()) {
+  ctx_.current_file = file;
+}
+
+CurrentFile::~CurrentFile() {
+  if (std::uncaught_exceptions() == exceptions_) ctx_.current_file = previous_;
+}
 
 std::string exit_status_help() {
   return "Exit status: 0 success; 1 the stage failed; 2 usage error; 3 bad input (unreadable, invalid, "

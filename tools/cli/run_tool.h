@@ -54,6 +54,22 @@ class ToolContext {
   int last_percent_ = -1;
 };
 
+//! \brief Names `file` in error messages while it lives (e.g. a side input read in the middle of
+//! a run) and gives the previous name back when its scope ends normally. Leaving by an exception
+//! keeps `file`, so run_tool's message names the file that failed.
+class CurrentFile {
+ public:
+  CurrentFile(ToolContext& ctx, const std::string& file);
+  ~CurrentFile();
+  CurrentFile(const CurrentFile&) = delete;
+  CurrentFile& operator=(const CurrentFile&) = delete;
+
+ private:
+  ToolContext& ctx_;
+  std::string previous_;
+  int exceptions_;
+};
+
 //! \brief Refuse NaN and infinities in every floating-point flag (a usage error, exit 2): no
 //! numeric flag of any tool has a meaning for them, and comparisons let NaN through silently.
 //! \throw CLI::ValidationError.

@@ -37,11 +37,10 @@ int main(int argc, char** argv) {
   CLI::App app{"Cross field in the filtered tangent planes, with integer period jumps and singularities "
                "(paper §4). Reads a normals stage file (lq.normals/1), writes OUT (lq.field/1) and its .json sidecar."};
   std::string input, output, weights = "uniform", alignment = "none", solver = "miq", features;
-  double feature_angle = 40, anisotropy = 0.5, min_curvature = 1.0, curvature_radius = -1, sigma = -1;
-  double boundary_sigma = -1;
-  lq::FieldOptions defaults;
-  double cone_spacing = defaults.cone_spacing;
-  int per_step = 1;
+  // Each option is bound to its FieldOptions member, so the default --help shows is the struct's.
+  FieldOptions options;
+  AlignmentOptions& a = options.alignment;
+  double sigma = -1;
   bool ascii = false, strict = false, no_boundary = false;
   app.add_option("input", input, "Normals stage file NAME.normals.ply (from lq-normals)")->required();
   app.add_option("-o,--output", output, "Output stage file, e.g. NAME.field.ply")->required();
@@ -51,19 +50,22 @@ int main(int argc, char** argv) {
   app.add_option("--alignment", alignment,
                  "Alignment constraints (§4.3): none (default; boundaries still align), curvature, features or both")
       ->check(CLI::IsMember({"none", "curvature", "features", "both"}));
-  app.add_option("--feature-angle", feature_angle, "Sharp feature edges: dihedral angle above this, degrees (default 40)");
+  app.add_option("--feature-angle", a.feature_angle_deg, "Sharp feature edges: dihedral angle above this, degrees")
+      ->capture_default_str();
   app.add_option("--feature-edges", features,
                  "File of feature edges, one '<vertex> <vertex>' pair (0-based) a line; replaces the dihedral test");
-  app.add_option("--anisotropy", anisotropy,
-                 "Curvature alignment where |k1-k2|/(|k1|+|k2|) of the shape operator is at least this, in [0,1] (default 0.5)");
-  app.add_option("--min-curvature", min_curvature,
-                 "... and the larger |k| times the bounding-box diagonal is at least this (default 1; flat areas stay free)");
-  app.add_option("--curvature-radius", curvature_radius,
+  app.add_option("--anisotropy", a.anisotropy_threshold,
+                 "Curvature alignment where |k1-k2|/(|k1|+|k2|) of the shape operator is at least this, in [0,1]")
+      ->capture_default_str();
+  app.add_option("--min-curvature", a.min_curvature,
+                 "... and the larger |k| times the bounding-box diagonal is at least this (flat areas stay free)")
+      ->capture_default_str();
+  app.add_option("--curvature-radius", a.curvature_radius,
                  "Shape operator neighbourhood radius, model units (default 2σ, the normal filter's ball; 0 = one ring)")->check(cli::non_negative());
-  app.add_option("--boundary-sigma", boundary_sigma,
+  app.add_option("--boundary-sigma", options.boundary_sigma,
                  "Scale of the boundary turning, model units (default σ: rims that zig-zag below s turn smoothly, "
                  "corners at scale s keep their cones; 0 = every polygon vertex's turn counts)")->check(cli::non_negative());
-  app.add_option("--cone-spacing", cone_spacing,
+  app.add_option("--cone-spacing", options.cone_spacing,
                  "Cancel opposite-sign cone pairs closer than this many s (target edge length from the input's "
                  "sidecar); 0 = off")
       ->capture_default_str()->check(cli::non_negative());
@@ -71,7 +73,8 @@ int main(int argc, char** argv) {
   app.add_option("--solver", solver, "miq (default: mixed-integer, greedy rounding, the paper's) or smoothest "
                                      "(globally smoothest field, Knöppel et al. 2013, jumps by rounding; faster)")
       ->check(CLI::IsMember({"miq", "smoothest"}));
-  app.add_option("--round-per-step", per_step, "MIQ: period jumps rounded per greedy step (default 1)");
+  app.add_option("--round-per-step", options.rounding.variables_per_step, "MIQ: period jumps rounded per greedy step")
+      ->capture_default_str();
   app.add_option("--sigma", sigma, "σ of the normals, model units (default: read from the input's sidecar)")->check(cli::non_negative());
   app.add_flag("--strict", strict, "Fail (exit 1) if at σ = 0 the index sum differs from the Euler characteristic");
   app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
@@ -79,10 +82,10 @@ int main(int argc, char** argv) {
 
   return cli::run_tool(app, argc, argv, ctx, [&] {
     formats::check_writable(output);
-    if (!(feature_angle > 0 && feature_angle < 180)) throw InputError("--feature-angle must be in (0, 180)");
-    if (!(anisotropy >= 0 && anisotropy <= 1)) throw InputError("--anisotropy must be in [0, 1]");
-    if (per_step < 1) throw InputError("--round-per-step must be at least 1");
-    if (!(cone_spacing >= 0) || !std::isfinite(cone_spacing)) throw InputError("--cone-spacing must be >= 0");
+    if (!(a.feature_angle_deg > 0 && a.feature_angle_deg < 180)) throw InputError("--feature-angle must be in (0, 180)");
+    if (!(a.anisotropy_threshold >= 0 && a.anisotropy_threshold <= 1)) throw InputError("--anisotropy must be in [0, 1]");
+    if (options.rounding.variables_per_step < 1) throw InputError("--round-per-step must be at least 1");
+    if (!(options.cone_spacing >= 0) || !std::isfinite(options.cone_spacing)) throw InputError("--cone-spacing must be >= 0");
 
     ctx.current_file = input;
     const formats::NormalsStage in = formats::read_normals_stage(input, ctx.warning_sink());
@@ -91,30 +94,20 @@ int main(int argc, char** argv) {
     const nlohmann::json up = in.source.parameters();
     if (sigma < 0) sigma = up.value("sigma", 0.0);
 
-    FieldOptions options;
     options.weights = weights == "cotan" ? FieldWeights::cotan : FieldWeights::uniform;
     options.solver = solver == "smoothest" ? FieldSolver::smoothest : FieldSolver::miq;
     options.sigma = sigma;
-    options.boundary_sigma = boundary_sigma;
     options.edge_length = up.value("target_edge_length", 0.0);
-    options.cone_spacing = cone_spacing;
-    options.rounding.variables_per_step = per_step;
-    auto& a = options.alignment;
     a.mode = alignment == "curvature" ? FieldAlignment::curvature
              : alignment == "features" ? FieldAlignment::features
              : alignment == "both"     ? FieldAlignment::both
                                        : FieldAlignment::none;
     a.boundary = !no_boundary;
-    a.feature_angle_deg = feature_angle;
-    a.anisotropy_threshold = anisotropy;
-    a.min_curvature = min_curvature;
-    a.curvature_radius = curvature_radius;
     if (!features.empty()) {
-      ctx.current_file = features;
+      const cli::CurrentFile reading(ctx, features);
       a.feature_edges = formats::read_edge_list(features);
       if (a.mode == FieldAlignment::none) a.mode = FieldAlignment::features;
     }
-    ctx.current_file = input;
     FieldStats stats;
     const CrossField field = compute_cross_field(mesh, normals, options, ctx.progress(), &stats);
     if (strict && sigma == 0 && stats.index_sum_quarters != 4 * stats.euler_characteristic)
@@ -124,11 +117,13 @@ int main(int argc, char** argv) {
     const formats::StageFile file = formats::field_stage_file(mesh, normals, in.sizing, field);
 
     nlohmann::json params = up;  // forward the normals' parameters (s, σ, sizing) for later stages
-    params["field"] = {{"weights", weights}, {"alignment", alignment}, {"feature_angle_deg", feature_angle},
-                       {"feature_edges", features}, {"anisotropy", anisotropy}, {"min_curvature", min_curvature},
-                       {"curvature_radius", curvature_radius}, {"boundary_alignment", !no_boundary},
-                       {"solver", solver}, {"round_per_step", per_step}, {"sigma", sigma},
-                       {"boundary_sigma", boundary_sigma}, {"cone_spacing", cone_spacing}, {"strict", strict}};
+    params["field"] = {{"weights", weights}, {"alignment", alignment}, {"feature_angle_deg", a.feature_angle_deg},
+                       {"feature_edges", features}, {"anisotropy", a.anisotropy_threshold},
+                       {"min_curvature", a.min_curvature}, {"curvature_radius", a.curvature_radius},
+                       {"boundary_alignment", !no_boundary}, {"solver", solver},
+                       {"round_per_step", options.rounding.variables_per_step}, {"sigma", sigma},
+                       {"boundary_sigma", options.boundary_sigma}, {"cone_spacing", options.cone_spacing},
+                       {"strict", strict}};
     nlohmann::json side = formats::new_sidecar(formats::kFieldSchema.text(), ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);
     if (!features.empty()) formats::add_input(side, features);

@@ -102,14 +102,13 @@ int main(int argc, char** argv) {
     options.method = method == "diffusion" ? NormalFilterOptions::Method::Diffusion : NormalFilterOptions::Method::Gaussian;
     Eigen::VectorXd S;
     if (!sizing.empty()) {
-      ctx.current_file = sizing;
+      const cli::CurrentFile reading(ctx, sizing);
       S = formats::read_sizing(sizing, in.mesh);
       options.face_sigma = S / 2;
       // The sizing field alone sets the scale: later stages need one s (the integer grid's unit).
       if (!s_opt->count() && !rel_opt->count() && !quads_opt->count()) s = area_weighted_mean(in.mesh, S);
     }
     options.sigma = sigma >= 0 ? sigma : s / 2;
-    ctx.current_file = input;
     const NormalFilterResult r = filter_normals(in.mesh, options, ctx.progress());
 
     const formats::StageFile file = formats::normals_stage_file(in.mesh, r.normals, S);

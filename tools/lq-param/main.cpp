@@ -74,9 +74,8 @@ int main(int argc, char** argv) {
         options.feature_edges.emplace_back(mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx());
       }
     if (!features.empty()) {
-      ctx.current_file = features;
+      const cli::CurrentFile reading(ctx, features);
       for (const auto& e : formats::read_edge_list(features)) options.feature_edges.emplace_back(e[0], e[1]);
-      ctx.current_file = input;
     }
     // Drop only the feature edges whose iso-lines conflict, each with its reason.
     const size_t features_given = options.feature_edges.size();

@@ -3,10 +3,10 @@
 #include "cli/run_tool.h"
 #include "lq/formats/atomic_file.h"
 #include "lq/formats/read_mesh.h"
+#include "lq/formats/write_triangle_mesh.h"
 #include "lq/mesh/mesh_from_soup.h"
 #include "lq/smooth/laplacian_smoothing.h"
 #include "lq/util/errors.h"
-#include "mesh_bytes.h"
 
 int main(int argc, char** argv) {
   using namespace lq;
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
 
   return cli::run_tool(app, argc, argv, ctx, [&] {
     // Validate everything before reading or creating anything.
-    const tools::MeshFormat format = tools::mesh_format_for(output);
+    const formats::MeshFormat format = formats::mesh_format_for(output);
     formats::check_writable(output);
     if (iterations < 0) throw InputError("--iterations must be >= 0");
     if (!(lambda > 0 && lambda <= 1)) throw InputError("--lambda must be in (0, 1]");
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     const std::string comment = "lq-smooth " + std::to_string(iterations) + " iterations, " + weights +
                                 " weights, lambda " + std::to_string(lambda) + ", from " + input;
     formats::AtomicFile file(output);
-    file.write(tools::mesh_bytes(r.positions, face_indices(in.mesh), format, ascii, comment));
+    file.write(formats::triangle_mesh_bytes(r.positions, face_indices(in.mesh), format, ascii, comment));
     file.commit();
     ctx.info(std::to_string(r.iterations) + " iterations (" + weights + "), " + std::to_string(r.fixed_vertices) +
              " boundary vertices fixed, mean displacement " + std::to_string(r.mean_displacement) + ", max " +

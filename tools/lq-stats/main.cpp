@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     nlohmann::json reports = nlohmann::json::array();
     std::vector<tools::TableRow> rows;
     for (const std::string& candidate : candidates) {
-      ctx.current_file = candidate;
+      const cli::CurrentFile scoring(ctx, candidate);
       const QuadMesh mesh = tools::polygon_mesh_from_soup(formats::read_polygon_soup(candidate));
       const tools::TargetEdgeLength s = tools::target_edge_length(s_arg, candidate, diagonal, mesh);
       if (s.source == "candidate mean edge length")

@@ -58,7 +58,8 @@ std::string base64(const void* data, size_t size) {
   return out;
 }
 
-// Typed arrays are little-endian in every browser we target; so is this machine (checked once).
+// Typed arrays are little-endian in every browser we target, and the values are copied as the
+// host stores them: the page is right on little-endian hosts only.
 template <class T>
 std::string encode(const std::vector<T>& values) {
   static_assert(std::numeric_limits<float>::is_iec559, "Float32Array needs IEEE floats");

@@ -7,7 +7,7 @@
 //! irregular vertices marked (§6). Every layer is optional; the page shows what it was given.
 //!
 //! Binary data travel as base64 of little-endian typed arrays (Float32 positions and vectors,
-//! Uint32 indices, Int8/Uint8 flags) inside one JSON object, so a 100k-face run stays a few MB.
+//! Uint32 indices, Int8/Uint8 flags) inside one JSON object, so the page grows with the binary size of the data, not with its text.
 //! The page exposes `window.lqViewer = {layers: {NAME: {loaded, count, ...}}, ready, error}` and
 //! mirrors it as JSON in `<pre id="lq-state">` (for `chromium --dump-dom`); the counts are what
 //! the page itself decoded and built, not numbers copied from here.

@@ -6,19 +6,11 @@
 #include <unordered_map>
 
 #include "lq/util/errors.h"
+#include "lq/util/union_find.h"
 
 namespace lq {
 namespace {
 
-struct UnionFind {
-  std::vector<int> p;
-  explicit UnionFind(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  int find(int x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void unite(int a, int b) { p[find(a)] = find(b); }
-};
 
 }  // namespace
 
@@ -33,7 +25,7 @@ MeshTopology mesh_topology(const std::vector<std::vector<int>>& faces, int n_ver
   std::unordered_map<long long, Use> edges;
   edges.reserve(faces.size() * 4);
   std::vector<char> referenced(std::max(0, n_vertices), 0);
-  UnionFind comp(std::max(0, n_vertices));
+  UnionFind comp(std::size_t(std::max(0, n_vertices)));
   for (size_t fi = 0; fi < faces.size(); ++fi) {
     const auto& f = faces[fi];
     if (f.size() < 3) throw InputError("face " + std::to_string(fi) + " has fewer than 3 vertices");

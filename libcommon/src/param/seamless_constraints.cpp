@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "lq/util/union_find.h"
+
 namespace lq {
 namespace {
 
@@ -21,21 +23,12 @@ void rotation_entry(int q, int a, int& axis, double& sign) {
   sign = signs[q][a];
 }
 
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-};
-
 class Builder {
  public:
   Builder(const TriMesh& mesh, const CutGraph& graph, const CutMesh& cut, const ProjectedCross& cross,
           const std::vector<char>& singular)
       : mesh_(mesh), graph_(graph), cut_(cut), cross_(cross), singular_(singular),
-        iso_(2 * cut.copies()), in_iso_(2 * cut.copies(), 0) {}
+        iso_(std::size_t(2 * cut.copies())), in_iso_(2 * cut.copies(), 0) {}
 
   int copy(FaceHandle f, VertexHandle v) const {
     return cut_.corner_copy[3 * f.idx() + corner_index(mesh_, f, v)];
@@ -131,9 +124,7 @@ class Builder {
     if (axis < 0) return;
     const int ka = 2 * copy(f, a) + axis, kb = 2 * copy(f, b) + axis;
     in_iso_[ka] = in_iso_[kb] = 1;
-    const int ra = iso_.find(ka), rb = iso_.find(kb);
-    if (ra == rb) return;
-    iso_.parent[ra] = rb;
+    if (!iso_.unite(ka, kb)) return;
     equalities_.emplace_back(ka, kb);
     equality_feature_.push_back(feature);
   }

@@ -680,20 +680,20 @@ TEST(ExtractQuads, RandomFoldsNeverCrash) {
   }
 }
 
-TEST(ExtractQuads, LargeMapIsFast) {
-  // ~100k faces, ~2500 quads: the performance bar is 2 s in Release.
+TEST(ExtractQuads, LargeMapGivesEveryGridCell) {
+  // 100k triangles, thousands of quads: every unit cell of the grid becomes one quad, without a
+  // fold copy, a dropped face or an open boundary. (Its speed: build/tests/bench_extract.)
   const TriMesh mesh = test::make_grid(224, 224);
-  for (double scale : {50.3, 160.3}) {  // ~2,500 and ~25,600 quads
+  for (double scale : {50.3, 160.3}) {
     const Parametrization P =
         make_param(mesh, [&](const Eigen::Vector3d& p, int) { return Eigen::Vector2d(scale * p.x(), scale * p.y()); });
     ExtractStats st;
     const QuadMesh q = extract_quads(mesh, P, {}, {}, &st);
     const int cells = int(scale);
     EXPECT_EQ(int(q.faces.size()), cells * cells) << "scale " << scale << ": " << describe(st);
-    std::printf("[ perf ] %zu faces -> %zu quads in %.3f s\n", mesh.n_faces(), q.faces.size(), st.time_s);
-#ifdef NDEBUG
-    EXPECT_LT(st.time_s, 2.0);
-#endif
+    EXPECT_EQ(int(q.vertices.rows()), (cells + 1) * (cells + 1)) << "scale " << scale << ": " << describe(st);
+    for (size_t f = 0; f < q.faces.size(); ++f)
+      ASSERT_EQ(q.faces[f].size(), 4u) << "scale " << scale << ": face " << f;
   }
 }
 

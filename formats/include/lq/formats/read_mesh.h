@@ -8,7 +8,7 @@
 //! mesh_from_polygon_soup() validates the soup and builds the halfedge mesh. read_mesh() does
 //! both.
 //!
-//! Why our own parsers and not OpenMesh's readers (measured with OpenMesh 9.0 and a soup-only
+//! Why our own parsers and not OpenMesh's readers (OpenMesh 9.0 read through a soup-only
 //! BaseImporter): its OBJ, OFF, PLY and STL readers hand every point over as float (PLY goes
 //! through set_point(Vec3f) even for `double` properties), so doubles lose digits silently; its
 //! OBJ reader skips a `v` line it cannot parse (`v 0 nan 0`), which shifts every later vertex

@@ -50,8 +50,8 @@ struct ParamOptions {
   //! more faces than the collisions they avoid. The collisions are counted either way.
   bool separate_cones = false;
   //! Rounding strategy of the mixed-integer solver. The default differs from
-  //! MixedIntegerOptions{} in one point: the CHOLMOD backend, measured about twice as fast as
-  //! Eigen's SimplicialLDLT on this problem (cube sphere, 99k faces: 1.9 s vs 4.5 s CPU).
+  //! MixedIntegerOptions{} in one point: the CHOLMOD backend, whose supernodal factorization
+  //! pays on the parametrization's larger, denser systems (timings in docs/RESULTS.md).
   MixedIntegerOptions solver = default_solver_options();
   //! Injectivity repair after rounding (repair_injectivity.h): with the integers fixed, untangle
   //! the faces that are not in their target orientation. Off: the rounded map as it is.

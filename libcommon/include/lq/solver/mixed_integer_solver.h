@@ -50,7 +50,7 @@
 //!   Integer variables that move along such a null direction see a huge variance in the dense
 //!   phase (rounding them is nearly free), which is the right answer for them.
 //!
-//! Cost guide (see the module report for figures): the dense phase is O(k^3) in the number k of
+//! Cost guide: the dense phase is O(k^3) in the number k of
 //! integers it handles and needs one factorization; the Gauss-Seidel phase is ~ a few hundred
 //! single-variable updates per rounded variable on the MIQ field system at local_tolerance 1e-3.
 
@@ -145,7 +145,6 @@ struct MixedIntegerResult {
   double energy = 0;              //!< E(x) at the solution
   double max_constraint_residual = 0;  //!< max |C x - d|
 
-  // Added by the solver module.
   double relaxed_energy = 0;       //!< E at the relaxed (continuous) optimum: a lower bound
   int reduced_variables = 0;       //!< size of the reduced (unconstrained) problem
   int eliminated_variables = 0;    //!< variables eliminated by constraints (= independent rows)

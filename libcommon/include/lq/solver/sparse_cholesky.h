@@ -5,11 +5,8 @@
 //! solve, its re-solves after rounding and the exact inverse blocks of its dense rounding phase.
 //!
 //! Two interchangeable backends, same results up to round-off:
-//! - Backend::Eigen: Eigen::SimplicialLDLT with AMD ordering; the default. On the solver's
-//!   problems (2-D mesh Laplacian-like systems of 1e4 to 2e5 unknowns) it measured about twice
-//!   as fast as CHOLMOD here (param-like 1e5 system with 310 integers: 0.75 s vs 1.5 s CPU),
-//!   mostly because CHOLMOD's analysis (AMD + METIS trial) and supernodal overhead do not pay
-//!   off at these sizes.
+//! - Backend::Eigen: Eigen::SimplicialLDLT with AMD ordering; the default. It has no analysis
+//!   beyond AMD and no supernodal overhead, which is what pays on small and very sparse systems.
 //! - Backend::Cholmod: CHOLMOD LL^T / LDL^T (SuiteSparse, supernodal or simplicial as CHOLMOD
 //!   decides, BLAS for supernodes); for larger or denser systems. Available when the library
 //!   was built with LQ_HAVE_CHOLMOD, else it silently means Eigen.

@@ -1,5 +1,5 @@
 #pragma once
-//! \file mesh_bytes.h
+//! \file write_triangle_mesh.h
 //! \brief Serializing a triangle mesh as OBJ or PLY (chosen by the output's extension), for
 //! lq-smooth, whose output is an input mesh of the pipeline (not a stage file).
 
@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-namespace lq::tools {
+namespace lq::formats {
 
 //! \brief The file format an output path asks for.
 enum class MeshFormat { Obj, Ply };
@@ -21,7 +21,7 @@ MeshFormat mesh_format_for(const std::string& path);
 //! x y z, list uchar int vertex_indices; no lq_schema comment: this is an input mesh, not a stage
 //! file). Doubles round-trip exactly through both.
 //! \param[in] V #V by 3 positions (model units); \param[in] F #F by 3 vertex indices.
-std::string mesh_bytes(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, MeshFormat format, bool ascii,
+std::string triangle_mesh_bytes(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, MeshFormat format, bool ascii,
                        const std::string& header_comment);
 
-}  // namespace lq::tools
+}  // namespace lq::formats

@@ -1,4 +1,4 @@
-#include "mesh_bytes.h"
+#include "lq/formats/write_triangle_mesh.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 #include "lq/formats/write_polygon_mesh.h"
 #include "lq/util/errors.h"
 
-namespace lq::tools {
+namespace lq::formats {
 
 MeshFormat mesh_format_for(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -18,7 +18,7 @@ MeshFormat mesh_format_for(const std::string& path) {
   throw InputError(path + ": output must end in .obj or .ply");
 }
 
-std::string mesh_bytes(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, MeshFormat format, bool ascii,
+std::string triangle_mesh_bytes(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, MeshFormat format, bool ascii,
                        const std::string& header_comment) {
   switch (format) {
     case MeshFormat::Obj: {
@@ -27,23 +27,23 @@ std::string mesh_bytes(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, Mes
       mesh.vertices = V;
       mesh.faces.resize(size_t(F.rows()));
       for (Eigen::Index f = 0; f < F.rows(); ++f) mesh.faces[size_t(f)] = {F(f, 0), F(f, 1), F(f, 2)};
-      return formats::obj_bytes(mesh, header_comment);
+      return obj_bytes(mesh, header_comment);
     }
     case MeshFormat::Ply: {
-      formats::PlyData ply;
+      PlyData ply;
       ply.comments.push_back(header_comment);
-      formats::PlyElement vertex{"vertex", size_t(V.rows()), {}};
+      PlyElement vertex{"vertex", size_t(V.rows()), {}};
       for (int k = 0; k < 3; ++k)
-        vertex.properties.push_back({std::string(1, "xyz"[k]), formats::PlyType::Float64, false,
-                                     formats::PlyType::UInt8, V.col(k)});
-      formats::PlyElement face{"face", size_t(F.rows()), {}};
+        vertex.properties.push_back({std::string(1, "xyz"[k]), PlyType::Float64, false,
+                                     PlyType::UInt8, V.col(k)});
+      PlyElement face{"face", size_t(F.rows()), {}};
       face.properties.push_back(
-          {"vertex_indices", formats::PlyType::Int32, true, formats::PlyType::UInt8, F.cast<double>()});
+          {"vertex_indices", PlyType::Int32, true, PlyType::UInt8, F.cast<double>()});
       ply.elements = {vertex, face};
-      return formats::serialize_ply(ply, ascii);
+      return serialize_ply(ply, ascii);
     }
   }
   return {};
 }
 
-}  // namespace lq::tools
+}  // namespace lq::formats
