@@ -26,7 +26,7 @@ nlohmann::json field_stats_json(const FieldStats& st) {
           {"cone_spacing_model_units", st.spacing}, {"cone_pairs_found", st.cone_pairs_found},
           {"cones_cancelled", st.cones_cancelled}, {"cones_moved", st.cones_moved},
           {"nearest_cone_min", st.nearest_cone_min}, {"nearest_cone_median", st.nearest_cone_median},
-          {"cones_below_spacing", st.cones_below_spacing}};
+          {"cones_below_spacing", st.cones_below_spacing}, {"cone_distance_unit", st.unit}};
 }
 
 nlohmann::json singularities_json(const TriMesh& mesh, const CrossField& field) {

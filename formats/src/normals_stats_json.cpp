@@ -12,7 +12,16 @@ nlohmann::json read_report_json(const ReadReport& r) {
           {"coincident_vertices_merged", r.coincident_vertices_merged},
           {"zero_area_faces", r.zero_area_faces},
           {"faces_reoriented", r.faces_reoriented},
-          {"vertices_added_by_repair", r.vertices_added_by_repair}};
+          {"vertices_added_by_repair", r.vertices_added_by_repair},
+          {"single_precision", r.single_precision},
+          {"file_vertices", r.file_vertices},
+          {"file_faces", r.file_faces},
+          {"triangles_from_polygons", r.triangles_from_polygons},
+          {"fan_triangulated", r.fan_triangulated},
+          {"non_manifold_edges", r.non_manifold_edges},
+          {"non_manifold_vertices", r.non_manifold_vertices},
+          {"inconsistent_edges", r.inconsistent_edges},
+          {"boundary_edges", r.boundary_edges}};
 }
 
 nlohmann::json normals_stats_json(const InputMesh& in, double bbox_diagonal, const NormalFilterResult& r) {
