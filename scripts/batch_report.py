@@ -44,8 +44,8 @@ th.sorted-asc::after { content: " ▲"; } th.sorted-desc::after { content: " ▼
 tr.failed td { background: #fdd; color: #900; }
 tr.degraded td { background: #ffe9c7; }
 tr.first-of-mesh td { border-top: 2px solid #888; }
-td.thumb { padding: 1px; width: 180px; height: 135px; text-align: center; }
-td.thumb img { width: 180px; height: 135px; object-fit: contain; display: block; }
+td.thumb { padding: 1px; width: 150px; text-align: center; }
+td.thumb img { width: 150px; height: 112px; object-fit: contain; display: block; }
 td.error { max-width: 36em; text-align: left; font-size: 12px; }
 .summary td, .summary th { cursor: default; }
 """
