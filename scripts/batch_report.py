@@ -74,6 +74,13 @@ SCRIPT = """
       rows.forEach(function (r) { r.classList.remove('first-of-mesh'); body.appendChild(r); });
     });
   });
+  // ?sort=KEY (or KEY-desc): sorted by that column on load, e.g. for a saved view.
+  const want = new URLSearchParams(location.search).get('sort');
+  if (want) {
+    const key = want.replace(/-desc$/, '');
+    const th = table.querySelector('th[data-key="' + key + '"]');
+    if (th) { th.click(); if (want.endsWith('-desc')) th.click(); }
+  }
   const imgs = Array.prototype.slice.call(document.querySelectorAll('img.thumb'));
   function report() {
     const loaded = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length;
@@ -153,8 +160,9 @@ def _method_summary(rows):
 
 def page(rows, title="batch"):
     """The whole HTML page of the batch as a string."""
-    head = "".join('<th class="%s"%s>%s</th>' % (kind or "", ' data-kind="%s"' % kind if kind else "", html.escape(h))
-                   for _, h, kind in COLUMNS)
+    head = "".join('<th class="%s" data-key="%s"%s>%s</th>' % (kind or "", key, ' data-kind="%s"' % kind if kind else "",
+                                                               html.escape(h))
+                   for key, h, kind in COLUMNS)
     body = []
     prev_mesh = None
     for row in rows:
@@ -162,8 +170,8 @@ def page(rows, title="batch"):
         if row["mesh"] != prev_mesh and prev_mesh is not None:
             cls.append("first-of-mesh")
         prev_mesh = row["mesh"]
-        tds = "".join('<td class="%s"%s>%s</td>' % (c, "" if v is None else ' data-v="%s"' % html.escape(v), t)
-                      for _, t, v, c in _cells(row))
+        tds = "".join('<td class="%s" data-key="%s"%s>%s</td>' % (c, k, "" if v is None else ' data-v="%s"' % html.escape(v), t)
+                      for k, t, v, c in _cells(row))
         body.append('<tr class="%s" data-mesh="%s" data-method="%s" data-status="%s">%s</tr>' % (
             " ".join(cls), html.escape(row["mesh"]), html.escape(row["method"]), html.escape(row["status"]), tds))
     n_meshes = len(dict.fromkeys(r["mesh"] for r in rows))
