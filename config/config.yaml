@@ -20,6 +20,7 @@ PARAM_FLAGS: ""
 EXTRACT_FLAGS: ""
 RELAX_FLAGS: ""
 STATS_FLAGS: ""
+# NORMALS_TOOL ... STATS_TOOL: swap a stage's tool (default: the one in bin)
 TIMEOUT: ""    # seconds per stage
 MEMORY: ""     # address space per stage, e.g. 8G
 

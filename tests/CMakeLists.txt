@@ -59,6 +59,19 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
 
+# Batches (tests/batch/*_test.py, real executables): the HTML report in headless Chromium, the
+# Snakemake workflow run locally, and the workflow through a one-node SLURM cluster started for
+# the test (label cluster; it fails, with the reason, where the daemons cannot start).
+if(Python3_Interpreter_FOUND)
+  foreach(t report workflow cluster)
+    add_test(NAME batch_${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch/${t}_test.py
+                                     --bin ${CMAKE_BINARY_DIR}/bin)
+    set_tests_properties(batch_${t} PROPERTIES LABELS ${t} TIMEOUT 1800 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  endforeach()
+  # Each runs up to 2 jobs at once: run one at a time, so that neither waits for the other's cores.
+  set_tests_properties(batch_cluster batch_workflow PROPERTIES RESOURCE_LOCK batch_cores)
+endif()
+
 # Benchmarks (not tests: never registered with ctest): tests/bench/<name>_bench.cpp -> bench_<name>.
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
 foreach(src ${bench_srcs})

@@ -13,6 +13,7 @@ import tempfile
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FAILURES = []
+TEMP_DIRS = []
 
 
 def check(ok, message):
@@ -25,8 +26,10 @@ def check(ok, message):
 
 def finish(name):
     if FAILURES:
-        sys.stderr.write("%s: %d check(s) failed\n" % (name, len(FAILURES)))
+        sys.stderr.write("%s: %d check(s) failed (work folders kept: %s)\n" % (name, len(FAILURES), " ".join(TEMP_DIRS)))
         return 1
+    for d in TEMP_DIRS:
+        shutil.rmtree(d, ignore_errors=True)
     sys.stderr.write("%s: all checks passed\n" % name)
     return 0
 
@@ -39,7 +42,9 @@ def fail(message):
 
 def temp_dir(tag):
     # No '_' or other unsafe names: the folder goes into make rules.
-    return tempfile.mkdtemp(prefix="lq-%s-" % tag)
+    d = tempfile.mkdtemp(prefix="lq-%s-" % tag)
+    TEMP_DIRS.append(d)
+    return d
 
 
 def run(cmd, cwd=None, env=None, timeout=1800):

@@ -13,7 +13,8 @@ SAFE_PATH = re.compile(r"[A-Za-z0-9._+/-]+")
 SAFE_LABEL = re.compile(r"[A-Za-z0-9_-]+")
 # The Makefile variables a config (or a list line) may set, with the Makefile's meanings.
 MAKE_VARS = ["S", "QUADS", "SIGMA", "RELAX", "NORMALS_FLAGS", "FIELD_FLAGS", "PARAM_FLAGS", "EXTRACT_FLAGS",
-             "RELAX_FLAGS", "STATS_FLAGS", "TIMEOUT", "MEMORY"]
+             "RELAX_FLAGS", "STATS_FLAGS", "NORMALS_TOOL", "FIELD_TOOL", "PARAM_TOOL", "EXTRACT_TOOL", "RELAX_TOOL",
+             "STATS_TOOL", "TIMEOUT", "MEMORY"]
 # Per mesh (a list line): not RELAX, which decides which files the summary reads for every mesh.
 MESH_VARS = [v for v in MAKE_VARS if v != "RELAX"]
 
