@@ -35,8 +35,9 @@ external: {}
 
 # Resources a job asks its scheduler for, from the mesh's face count (F): mem_mb and runtime
 # (minutes) are base + per_kface * F / 1000, multiplied by the attempt number (--retries).
-# threads: 1 + F // faces_per_thread, at most max.
+# threads: 1 + F // faces_per_thread, at most max. The defaults cover the peak resident memory
+# and several times the wall time measured on ../shared/data at S=2% on a loaded 2-core machine.
 resources:
-  mem_mb: {base: 500, per_kface: 12}
-  runtime: {base: 3, per_kface: 0.1}
+  mem_mb: {base: 300, per_kface: 4}
+  runtime: {base: 5, per_kface: 0.05}
   threads: {max: 2, faces_per_thread: 100000}

@@ -53,7 +53,7 @@ std::string write_fake_stage(const std::string& dir) {
 
 // The make command for one test: real lq-normals, the other stages stand-ins unless `real_tools`.
 std::string make_cmd(const std::string& dir, const std::string& fake, const std::string& args) {
-  std::string cmd = "make --no-print-directory -f " + makefile() + " BIN=" + bin_dir() + " OUT=" + dir + "/out THUMBNAILS=";  // thumbnails: tests/batch
+  std::string cmd = "make --no-print-directory -f " + makefile() + " BIN=" + bin_dir() + " OUT=" + dir + "/out THUMBNAILS=";  // report thumbnails: tests/batch
   if (!fake.empty())
     cmd += " FIELD_TOOL=" + fake + " PARAM_TOOL=" + fake + " EXTRACT_TOOL=" + fake + " RELAX_TOOL=" + fake;
   return cmd + " " + args;

@@ -2,6 +2,7 @@
 with the Makefile.pipeline settings that apply to it, and the job resources estimated from its
 face count."""
 import collections
+import functools
 import os
 import re
 import subprocess
@@ -18,7 +19,14 @@ MAKE_VARS = ["S", "QUADS", "SIGMA", "RELAX", "NORMALS_FLAGS", "FIELD_FLAGS", "PA
 # Per mesh (a list line): not RELAX, which decides which files the summary reads for every mesh.
 MESH_VARS = [v for v in MAKE_VARS if v != "RELAX"]
 
-Mesh = collections.namedtuple("Mesh", "name path settings faces")
+Mesh = collections.namedtuple("Mesh", "name path settings")
+
+
+@functools.lru_cache(maxsize=None)
+def faces(path):
+    """The face count, read once per process and only for the meshes whose jobs are scheduled
+    (a cluster job parses the workflow again; it must not read the whole corpus)."""
+    return face_count(path)
 
 
 class CorpusError(Exception):
@@ -78,7 +86,7 @@ def meshes(config, top):
         if name in out:
             raise CorpusError("two meshes share the name %s (%s, %s): they would write the same OUT/%s.* files"
                               % (name, out[name].path, path, name))
-        out[name] = Mesh(name, path, settings, face_count(path))
+        out[name] = Mesh(name, path, settings)
     return out, refused
 
 
@@ -112,10 +120,10 @@ class Resources:
         return float(c.get("base", default_base)) + float(c.get("per_kface", default_per_kface)) * faces / 1000.0
 
     def mem_mb(self, faces, attempt=1):
-        return int(self._linear("mem_mb", faces, 500, 12) * attempt)
+        return int(self._linear("mem_mb", faces, 300, 4) * attempt)
 
     def runtime(self, faces, attempt=1):
-        return max(1, int(self._linear("runtime", faces, 3, 0.1) * attempt + 0.999))
+        return max(1, int(self._linear("runtime", faces, 5, 0.05) * attempt + 0.999))
 
     def threads(self, faces):
         c = self.c.get("threads") or {}
