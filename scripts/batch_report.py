@@ -143,7 +143,7 @@ def _cells(row):
 
 
 def _method_summary(rows):
-    """One line per method: meshes ok / failed, median Hausdorff, total time."""
+    """One line per method: meshes finished (ok or degraded) / failed, median Hausdorff, total time."""
     lines = []
     for method in dict.fromkeys(r["method"] for r in rows):
         rs = [r for r in rows if r["method"] == method]
@@ -154,7 +154,7 @@ def _method_summary(rows):
         lines.append("<tr><td class=text>%s</td><td>%d</td><td>%d</td><td>%s</td><td>%s</td></tr>" % (
             html.escape(method), len(ok), len(rs) - len(ok),
             _fmt(hd[len(hd) // 2]) if hd else "", _fmt(round(sum(t), 1)) if t else ""))
-    return ("<table class=summary><thead><tr><th class=text>method</th><th>ok</th><th>failed</th>"
+    return ("<table class=summary><thead><tr><th class=text>method</th><th>finished</th><th>failed</th>"
             "<th>median Hausdorff</th><th>total time (s)</th></tr></thead><tbody>%s</tbody></table>" % "".join(lines))
 
 
