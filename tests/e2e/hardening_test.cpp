@@ -373,7 +373,9 @@ TEST(HardeningMakefile, ABatchReportsRefusedNamesAndRunsTheOthers) {
   for (const auto& f : files_under(d))
     if (std::find(before.begin(), before.end(), f) == before.end())
       EXPECT_EQ(f.rfind("out", 0), 0u) << f << " created outside OUT";
-  for (const auto& f : files_under(d + "/out")) EXPECT_NE(f.find("ok."), std::string::npos) << f;
+  // Only the safe mesh's files, and the batch's own report.
+  for (const auto& f : files_under(d + "/out"))
+    if (f != "report.html") EXPECT_NE(f.find("ok."), std::string::npos) << f;
 }
 
 }  // namespace
