@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   lq::FieldOptions defaults;
   double cone_spacing = defaults.cone_spacing;
   int per_step = 1;
+  double multiple_rounding = defaults.rounding.multiple_rounding_threshold;
   bool ascii = false, strict = false, no_boundary = false;
   app.add_option("input", input, "Normals stage file NAME.normals.ply (from lq-normals)")->required();
   app.add_option("-o,--output", output, "Output stage file, e.g. NAME.field.ply")->required();
@@ -68,6 +69,10 @@ int main(int argc, char** argv) {
                                      "(globally smoothest field, Knöppel et al. 2013, jumps by rounding; faster)")
       ->check(CLI::IsMember({"miq", "smoothest"}));
   app.add_option("--round-per-step", per_step, "MIQ: period jumps rounded per greedy step (default 1)");
+  app.add_option("--multiple-rounding", multiple_rounding,
+                 "MIQ: each greedy step also rounds the next period jumps (greedy order) whose value is within "
+                 "this of an integer, in [0, 0.5]; 0 = one greedy pick per step (classic MIQ)")
+      ->capture_default_str();
   app.add_option("--sigma", sigma, "σ of the normals, model units (default: read from the input's sidecar)")->check(cli::non_negative());
   app.add_flag("--strict", strict, "Fail (exit 1) if at σ = 0 the index sum differs from the Euler characteristic");
   app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
@@ -78,6 +83,7 @@ int main(int argc, char** argv) {
     if (!(feature_angle > 0 && feature_angle < 180)) throw InputError("--feature-angle must be in (0, 180)");
     if (!(anisotropy >= 0 && anisotropy <= 1)) throw InputError("--anisotropy must be in [0, 1]");
     if (per_step < 1) throw InputError("--round-per-step must be at least 1");
+    if (!(multiple_rounding >= 0 && multiple_rounding <= 0.5)) throw InputError("--multiple-rounding must be in [0, 0.5]");
     if (!(cone_spacing >= 0) || !std::isfinite(cone_spacing)) throw InputError("--cone-spacing must be >= 0");
 
     ctx.current_file = input;
@@ -98,6 +104,7 @@ int main(int argc, char** argv) {
     options.edge_length = up.value("target_edge_length", 0.0);
     options.cone_spacing = cone_spacing;
     options.rounding.variables_per_step = per_step;
+    options.rounding.multiple_rounding_threshold = multiple_rounding;
     auto& a = options.alignment;
     a.mode = alignment == "curvature" ? FieldAlignment::curvature
              : alignment == "features" ? FieldAlignment::features
@@ -154,7 +161,8 @@ int main(int argc, char** argv) {
     params["field"] = {{"weights", weights}, {"alignment", alignment}, {"feature_angle_deg", feature_angle},
                        {"feature_edges", features}, {"anisotropy", anisotropy}, {"min_curvature", min_curvature},
                        {"curvature_radius", curvature_radius}, {"boundary_alignment", !no_boundary},
-                       {"solver", solver}, {"round_per_step", per_step}, {"sigma", sigma},
+                       {"solver", solver}, {"round_per_step", per_step},
+                       {"multiple_rounding", multiple_rounding}, {"sigma", sigma},
                        {"boundary_sigma", boundary_sigma}, {"cone_spacing", cone_spacing}, {"strict", strict}};
     nlohmann::json side = formats::new_sidecar("lq.field/1", ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);
@@ -173,6 +181,7 @@ int main(int argc, char** argv) {
                      {"feature_faces", stats.feature_faces}, {"curvature_faces", stats.curvature_faces},
                      {"feature_edges", stats.feature_edges}, {"integer_variables", stats.integer_variables},
                      {"fixed_jumps", stats.fixed_jumps}, {"rounding_steps", stats.rounding_steps},
+                     {"rounding_full_solves", stats.rounding_full_solves},
                      {"solver_iterations", stats.solver_iterations}, {"energy", stats.energy},
                      {"max_deviation_rad", stats.max_deviation}, {"seconds_setup", stats.seconds_setup},
                      {"seconds_alignment", stats.seconds_alignment}, {"seconds_solve", stats.seconds_solve},

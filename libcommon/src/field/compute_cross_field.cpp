@@ -110,6 +110,7 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
       st.integer_variables = r.integer_variables;
       st.fixed_jumps = r.fixed_jumps;
       st.rounding_steps = r.solver.rounding_steps;
+      st.rounding_full_solves = r.solver.full_solves;
       break;
     }
     case FieldSolver::smoothest: {

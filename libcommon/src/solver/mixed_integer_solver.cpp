@@ -178,6 +178,25 @@ struct HeapEntry {
   bool operator>(const HeapEntry& o) const { return cost != o.cost ? cost > o.cost : var > o.var; }
 };
 
+using RoundingHeap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>>;
+
+// Multiple rounding: after the step's greedy picks, every next variable in the greedy order whose
+// relaxed value lies within `threshold` of its nearest integer joins the step (the relaxed
+// solution decides it); the first one farther away ends the batch and stays queued.
+void take_unambiguous(RoundingHeap& heap, const std::vector<int>& version, const Eigen::VectorXd& y,
+                      double threshold, const detail::PinnedSystem& sys, std::vector<int>& picked) {
+  while (!heap.empty()) {
+    const HeapEntry h = heap.top();
+    if (sys.fixed(h.var) || h.version != version[h.var]) {
+      heap.pop();
+      continue;
+    }
+    if (!(std::abs(std::round(y[h.var]) - y[h.var]) <= threshold)) return;
+    heap.pop();
+    picked.push_back(h.var);
+  }
+}
+
 }  // namespace
 
 MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
@@ -188,6 +207,8 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
   if (options.local_max_iterations < 0) throw InputError("mixed-integer options: local_max_iterations < 0");
   if (options.dense_rounding_limit < 0) throw InputError("mixed-integer options: dense_rounding_limit < 0");
   if (!(options.regularization > 0)) throw InputError("mixed-integer options: regularization must be > 0");
+  if (!(options.multiple_rounding_threshold >= 0 && options.multiple_rounding_threshold <= 0.5))
+    throw InputError("mixed-integer options: multiple_rounding_threshold must be in [0, 0.5]");
 
   MixedIntegerResult res;
   const int n = static_cast<int>(problem.H.rows());
@@ -298,7 +319,7 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
       for (SpMat::InnerIterator it(A, j); it; ++it)
         if (it.row() == j) stiffness[j] = it.value();
     std::vector<int> version(nr, 0);
-    std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap;
+    RoundingHeap heap;
     auto rebuild = [&]() {
       heap = {};
       for (int j : remaining)
@@ -316,6 +337,8 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
         picked.push_back(h.var);
       }
       if (picked.empty()) throw SolverError("internal: rounding queue ran dry");
+      if (options.multiple_rounding_threshold > 0)
+        take_unambiguous(heap, version, y, options.multiple_rounding_threshold, sys, picked);
       for (int j : picked) {
         y[j] = guard.choose(j, y[j]);
         guard.fix(j, y[j]);

@@ -36,6 +36,17 @@ enum class FieldSolver {
 //! \brief Name of a solver ("miq", "smoothest").
 const char* to_string(FieldSolver solver);
 
+//! Distance to the nearest integer (in quarter turns) under which a relaxed period jump is
+//! rounded in a batch with the others, not alone: 0.1 quarter turn is 9 degrees.
+constexpr double kFieldMultipleRounding = 0.1;
+
+//! The MIQ solver options of the field: the solver's defaults with multiple rounding on.
+inline MixedIntegerOptions field_rounding_defaults() {
+  MixedIntegerOptions o;
+  o.multiple_rounding_threshold = kFieldMultipleRounding;
+  return o;
+}
+
 //! \brief Parameters of compute_cross_field (defaults documented per field).
 struct FieldOptions {
   FieldWeights weights = FieldWeights::uniform;  //!< uniform (paper default) or cotan (§4.2)
@@ -52,8 +63,11 @@ struct FieldOptions {
   //! Opposite-sign cone pairs closer than cone_spacing x s are cancelled (lq/field/cone_spacing.h);
   //! 0 = off. Units of s.
   double cone_spacing = 1.0;
-  //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h).
-  MixedIntegerOptions rounding;
+  //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h). Multiple rounding is
+  //! on (threshold kFieldMultipleRounding): the filtered field is smooth at scale s, so the
+  //! relaxed solution already decides most period jumps; only the ambiguous ones are rounded
+  //! one per greedy step.
+  MixedIntegerOptions rounding = field_rounding_defaults();
 };
 
 //! \brief Figures of a run (lq-field's sidecar "stats").
@@ -84,6 +98,7 @@ struct FieldStats {
   int integer_variables = 0;    //!< MIQ period jumps left to the solver (0 for smoothest)
   int fixed_jumps = 0;          //!< MIQ jumps fixed between constrained faces
   int rounding_steps = 0;       //!< MIQ greedy steps
+  int rounding_full_solves = 0; //!< MIQ sparse factorizations (relaxed, re-solves, final)
   int solver_iterations = 0;    //!< smoothest: inverse power iterations
   double energy = 0;            //!< E_smooth = sum_e w_e gamma_e^2 of the final field and jumps
   double max_deviation = 0;     //!< max_e |gamma_e|, radians

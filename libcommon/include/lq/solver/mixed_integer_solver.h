@@ -119,6 +119,15 @@ struct MixedIntegerOptions {
   //! exact, so 1e-3 suffices; much tighter values make Gauss-Seidel crawl on the MIQ field system
   //! (free period jumps make it badly conditioned) and fall back to re-factorizations.
   double local_tolerance = 1e-3;
+  //! Multiple rounding (CoMISo's idea, per variable here): 0 = off (plain greedy). Otherwise each
+  //! Gauss-Seidel phase step, after its `variables_per_step` greedy picks, also fixes every next
+  //! variable of the greedy order whose current value is within this distance of its nearest
+  //! integer, up to the first one that is not (all of them may go, past dense_rounding_limit).
+  //! Variables the relaxation already decides are then rounded in a few steps instead of one per
+  //! step; ambiguous ones stay greedy (and go to the dense phase as usual). Rounding targets are
+  //! the nearest integers either way, so on a problem where every value is within the threshold
+  //! of the integer greedy would pick, the result is the same.
+  double multiple_rounding_threshold = 0;
   //! Round all integer variables at once after the relaxed solve (fast and crude), then re-solve
   //! the continuous ones.
   bool direct_rounding = false;
