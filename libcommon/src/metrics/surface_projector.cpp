@@ -4,6 +4,8 @@
 #include <limits>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -44,6 +46,22 @@ SurfaceProjector::SurfaceProjector(const TriMesh& mesh) : tree_(std::make_unique
     tree_->face.push_back(f.idx());
   }
   if (tree_->triangles.empty()) throw InputError("the input surface has no face of positive area");
+  tree_->tree.insert(tree_->triangles.cbegin(), tree_->triangles.cend());
+  tree_->tree.build();
+  tree_->tree.accelerate_distance_queries();
+}
+
+SurfaceProjector::SurfaceProjector(const std::vector<Eigen::Vector3d>& corners) : tree_(std::make_unique<Tree>()) {
+  const size_t n = corners.size() / 3;
+  tree_->triangles.reserve(n);
+  tree_->face.reserve(n);
+  for (size_t t = 0; t < n; ++t) {
+    const Eigen::Vector3d &a = corners[3 * t], &b = corners[3 * t + 1], &c = corners[3 * t + 2];
+    if ((b - a).cross(c - a).squaredNorm() <= 0.0) continue;
+    tree_->triangles.emplace_back(Point(a.x(), a.y(), a.z()), Point(b.x(), b.y(), b.z()), Point(c.x(), c.y(), c.z()));
+    tree_->face.push_back(static_cast<int>(t));
+  }
+  if (tree_->triangles.empty()) throw InputError("the surface has no triangle of positive area");
   tree_->tree.insert(tree_->triangles.cbegin(), tree_->triangles.cend());
   tree_->tree.build();
   tree_->tree.accelerate_distance_queries();

@@ -1,10 +1,13 @@
 #pragma once
 //! \file hausdorff_distance.h
 //! \brief Distance between the extracted quad mesh and the input surface, one-sided both ways,
-//! by sampling and exact closest-point queries on an AABB tree (CGAL, inside the .cpp only).
+//! by sampling and exact closest-point queries on AABB trees (lq/metrics/surface_projector.h).
+//! The queries run in parallel (HausdorffOptions::threads); the figures are the same for any
+//! thread count.
 
 #include "lq/extract/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
+#include "lq/metrics/surface_projector.h"
 
 namespace lq {
 
@@ -26,6 +29,8 @@ struct HausdorffOptions {
   int output_resolution = 4;
   //! Same on the input's triangles; 1 samples the vertices only, 0 vertices and centroids.
   int input_resolution = 0;
+  //! Threads for the closest-point queries; 0 = one per hardware thread.
+  int threads = 0;
 };
 
 //! \brief One-sided distances in both directions between a quad mesh and the input triangle mesh.
@@ -36,5 +41,10 @@ struct HausdorffOptions {
 //!   output_to_input = 0 and input_to_output = infinity.
 //! \throw InputError if the input has no faces.
 HausdorffDistance hausdorff_distance(const QuadMesh& quads, const TriMesh& input, const HausdorffOptions& options = {});
+
+//! \brief The same with the input's closest-point tree built by the caller (`surface` must be
+//! a SurfaceProjector of `input`), for callers that measure several quad meshes against one input.
+HausdorffDistance hausdorff_distance(const QuadMesh& quads, const TriMesh& input, const SurfaceProjector& surface,
+                                     const HausdorffOptions& options = {});
 
 }  // namespace lq

@@ -4,6 +4,7 @@
 //! what keeps a relaxed vertex on the input surface, and which input face an output point lies over.
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -25,6 +26,9 @@ class SurfaceProjector {
   //! \param[in] mesh the input triangle mesh; it must outlive the projector.
   //! \throw InputError if it has no face of positive area.
   explicit SurfaceProjector(const TriMesh& mesh);
+  //! \brief The same over a triangle soup: triangle t has the corners corners[3t .. 3t+2], and
+  //! SurfacePoint::face is t. \throw InputError if no triangle has positive area.
+  explicit SurfaceProjector(const std::vector<Eigen::Vector3d>& corners);
   ~SurfaceProjector();
   SurfaceProjector(const SurfaceProjector&) = delete;
   SurfaceProjector& operator=(const SurfaceProjector&) = delete;
