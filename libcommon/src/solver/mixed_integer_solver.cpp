@@ -180,17 +180,6 @@ struct HeapEntry {
 
 using RoundingHeap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>>;
 
-// Gauss-Seidel updates allowed for a step that fixed `fixed` variables. A multiple-rounding
-// batch gets the budget of as many greedy steps, up to kBatchSweeps sweeps' worth of updates
-// over the whole system: far less work than the re-factorization it would otherwise fall back to.
-constexpr int kBatchSweeps = 20;
-int local_budget(const MixedIntegerOptions& o, int fixed, int n) {
-  const long long steps = std::max(1, fixed / o.variables_per_step);
-  const long long scaled = static_cast<long long>(o.local_max_iterations) * steps;
-  const long long cap = std::max<long long>(o.local_max_iterations, static_cast<long long>(kBatchSweeps) * n);
-  return static_cast<int>(std::min(scaled, cap));
-}
-
 // Multiple rounding: after the step's greedy picks, every next variable in the greedy order whose
 // relaxed value lies within `threshold` of its nearest integer joins the step (the relaxed
 // solution decides it); the first one farther away ends the batch and stays queued.
@@ -361,8 +350,8 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
       ++res.rounding_steps;
       touched.clear();
       bool ok = options.local_updates &&
-                gs.run(picked, y, local_budget(options, static_cast<int>(picked.size()), nr),
-                       options.local_tolerance, touched, res.gauss_seidel_updates);
+                gs.run(picked, y, options.local_max_iterations, options.local_tolerance, touched,
+                       res.gauss_seidel_updates);
       if (ok) {
         ++res.local_solves;
         // One fresh entry per touched variable (the pop order depends only on the entries'

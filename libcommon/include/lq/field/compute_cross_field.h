@@ -40,16 +40,10 @@ const char* to_string(FieldSolver solver);
 //! rounded in a batch with the others, not alone: 0.1 quarter turn is 9 degrees.
 constexpr double kFieldMultipleRounding = 0.1;
 
-//! Integer variables left for the solver's exact dense phase. With multiple rounding the jumps
-//! left at the end are the few ambiguous ones; the dense phase costs k^3 in their number k.
-constexpr int kFieldDenseRounding = 200;
-
-//! The MIQ solver options of the field: the solver's defaults with multiple rounding on and a
-//! smaller dense phase.
+//! The MIQ solver options of the field: the solver's defaults with multiple rounding on.
 inline MixedIntegerOptions field_rounding_defaults() {
   MixedIntegerOptions o;
   o.multiple_rounding_threshold = kFieldMultipleRounding;
-  o.dense_rounding_limit = kFieldDenseRounding;
   return o;
 }
 
