@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   app.add_option("--round-per-step", per_step, "MIQ: period jumps rounded per greedy step (default 1)");
   app.add_option("--multiple-rounding", multiple_rounding,
                  "MIQ: each greedy step also rounds the next period jumps (greedy order) whose value is within "
-                 "this of an integer, in [0, 0.5]; 0 = one greedy pick per step (classic MIQ)")
+                 "this of an integer, in [0, 0.5], e.g. 0.1; 0 = one greedy pick per step (classic MIQ)")
       ->capture_default_str();
   app.add_option("--sigma", sigma, "σ of the normals, model units (default: read from the input's sidecar)")->check(cli::non_negative());
   app.add_flag("--strict", strict, "Fail (exit 1) if at σ = 0 the index sum differs from the Euler characteristic");

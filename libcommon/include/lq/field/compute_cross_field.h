@@ -36,17 +36,6 @@ enum class FieldSolver {
 //! \brief Name of a solver ("miq", "smoothest").
 const char* to_string(FieldSolver solver);
 
-//! Distance to the nearest integer (in quarter turns) under which a relaxed period jump is
-//! rounded in a batch with the others, not alone: 0.1 quarter turn is 9 degrees.
-constexpr double kFieldMultipleRounding = 0.1;
-
-//! The MIQ solver options of the field: the solver's defaults with multiple rounding on.
-inline MixedIntegerOptions field_rounding_defaults() {
-  MixedIntegerOptions o;
-  o.multiple_rounding_threshold = kFieldMultipleRounding;
-  return o;
-}
-
 //! \brief Parameters of compute_cross_field (defaults documented per field).
 struct FieldOptions {
   FieldWeights weights = FieldWeights::uniform;  //!< uniform (paper default) or cotan (§4.2)
@@ -63,11 +52,11 @@ struct FieldOptions {
   //! Opposite-sign cone pairs closer than cone_spacing x s are cancelled (lq/field/cone_spacing.h);
   //! 0 = off. Units of s.
   double cone_spacing = 1.0;
-  //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h). Multiple rounding is
-  //! on (threshold kFieldMultipleRounding): the filtered field is smooth at scale s, so the
-  //! relaxed solution already decides most period jumps; only the ambiguous ones are rounded
-  //! one per greedy step.
-  MixedIntegerOptions rounding = field_rounding_defaults();
+  //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h). Multiple rounding
+  //! (rounding.multiple_rounding_threshold, lq-field --multiple-rounding) is off by default: it
+  //! takes far fewer rounding steps, but the re-factorizations it needs cost as much as the
+  //! Gauss-Seidel updates it saves.
+  MixedIntegerOptions rounding;
 };
 
 //! \brief Figures of a run (lq-field's sidecar "stats").
