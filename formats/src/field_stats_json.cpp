@@ -21,6 +21,7 @@ nlohmann::json field_stats_json(const FieldStats& st) {
           {"feature_spurs_dropped", st.feature_spurs}, {"feature_spur_edges_dropped", st.feature_spur_edges},
           {"feature_wedges_left", st.feature_wedges_left}, {"integer_variables", st.integer_variables},
           {"fixed_jumps", st.fixed_jumps}, {"rounding_steps", st.rounding_steps},
+          {"rounding_full_solves", st.rounding_full_solves},
           {"solver_iterations", st.solver_iterations}, {"energy", st.energy},
           {"max_deviation_rad", st.max_deviation}, {"seconds_setup", st.seconds_setup},
           {"seconds_alignment", st.seconds_alignment}, {"seconds_solve", st.seconds_solve},

@@ -75,6 +75,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"miq", "smoothest"}));
   app.add_option("--round-per-step", options.rounding.variables_per_step, "MIQ: period jumps rounded per greedy step")
       ->capture_default_str();
+  app.add_option("--multiple-rounding", options.rounding.multiple_rounding_threshold,
+                 "MIQ: each greedy step also rounds the next period jumps (greedy order) whose value is within "
+                 "this of an integer, in [0, 0.5], e.g. 0.1; 0 = one greedy pick per step (classic MIQ)")
+      ->capture_default_str();
   app.add_option("--sigma", sigma, "σ of the normals, model units (default: read from the input's sidecar)")->check(cli::non_negative());
   app.add_flag("--strict", strict, "Fail (exit 1) if at σ = 0 the index sum differs from the Euler characteristic");
   app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
@@ -85,6 +89,8 @@ int main(int argc, char** argv) {
     if (!(a.feature_angle_deg > 0 && a.feature_angle_deg < 180)) throw InputError("--feature-angle must be in (0, 180)");
     if (!(a.anisotropy_threshold >= 0 && a.anisotropy_threshold <= 1)) throw InputError("--anisotropy must be in [0, 1]");
     if (options.rounding.variables_per_step < 1) throw InputError("--round-per-step must be at least 1");
+    if (!(options.rounding.multiple_rounding_threshold >= 0 && options.rounding.multiple_rounding_threshold <= 0.5))
+      throw InputError("--multiple-rounding must be in [0, 0.5]");
     if (!(options.cone_spacing >= 0) || !std::isfinite(options.cone_spacing)) throw InputError("--cone-spacing must be >= 0");
 
     ctx.current_file = input;
@@ -121,7 +127,8 @@ int main(int argc, char** argv) {
                        {"feature_edges", features}, {"anisotropy", a.anisotropy_threshold},
                        {"min_curvature", a.min_curvature}, {"curvature_radius", a.curvature_radius},
                        {"boundary_alignment", !no_boundary}, {"solver", solver},
-                       {"round_per_step", options.rounding.variables_per_step}, {"sigma", sigma},
+                       {"round_per_step", options.rounding.variables_per_step},
+                       {"multiple_rounding", options.rounding.multiple_rounding_threshold}, {"sigma", sigma},
                        {"boundary_sigma", options.boundary_sigma}, {"cone_spacing", options.cone_spacing},
                        {"strict", strict}};
     nlohmann::json side = formats::new_sidecar(formats::kFieldSchema.text(), ctx.tool(), ctx.argv(), params);

@@ -186,6 +186,25 @@ struct HeapEntry {
   bool operator>(const HeapEntry& o) const { return cost != o.cost ? cost > o.cost : var > o.var; }
 };
 
+using RoundingHeap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>>;
+
+// Multiple rounding: after the step's greedy picks, every next variable in the greedy order whose
+// relaxed value lies within `threshold` of its nearest integer joins the step (the relaxed
+// solution decides it); the first one farther away ends the batch and stays queued.
+void take_unambiguous(RoundingHeap& heap, const std::vector<int>& version, const Eigen::VectorXd& y,
+                      double threshold, const detail::PinnedSystem& sys, std::vector<int>& picked) {
+  while (!heap.empty()) {
+    const HeapEntry h = heap.top();
+    if (sys.fixed(h.var) || h.version != version[h.var]) {
+      heap.pop();
+      continue;
+    }
+    if (!(std::abs(std::round(y[h.var]) - y[h.var]) <= threshold)) return;
+    heap.pop();
+    picked.push_back(h.var);
+  }
+}
+
 }  // namespace
 
 MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
@@ -196,6 +215,8 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
   if (options.local_max_iterations < 0) throw InputError("mixed-integer options: local_max_iterations < 0");
   if (options.dense_rounding_limit < 0) throw InputError("mixed-integer options: dense_rounding_limit < 0");
   if (!(options.regularization > 0)) throw InputError("mixed-integer options: regularization must be > 0");
+  if (!(options.multiple_rounding_threshold >= 0 && options.multiple_rounding_threshold <= 0.5))
+    throw InputError("mixed-integer options: multiple_rounding_threshold must be in [0, 0.5]");
 
   MixedIntegerResult res;
   const int n = static_cast<int>(problem.H.rows());
@@ -306,7 +327,7 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
       for (SpMat::InnerIterator it(A, j); it; ++it)
         if (it.row() == j) stiffness[j] = it.value();
     std::vector<int> version(nr, 0);
-    std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap;
+    RoundingHeap heap;
     auto rebuild = [&]() {
       heap = {};
       for (int j : remaining)
@@ -314,6 +335,7 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
     };
     rebuild();
     std::vector<int> picked, touched;
+    std::vector<int> requeued(nr, -1);  // the step that last re-queued a variable
     while (left > dense_limit) {
       picked.clear();
       const int want = std::min(options.variables_per_step, left - dense_limit);
@@ -324,6 +346,8 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
         picked.push_back(h.var);
       }
       if (picked.empty()) throw SolverError("internal: rounding queue ran dry");
+      if (options.multiple_rounding_threshold > 0)
+        take_unambiguous(heap, version, y, options.multiple_rounding_threshold, sys, picked);
       for (int j : picked) {
         y[j] = guard.choose(j, y[j]);
         guard.fix(j, y[j]);
@@ -338,11 +362,13 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
                        res.gauss_seidel_updates);
       if (ok) {
         ++res.local_solves;
-        std::sort(touched.begin(), touched.end());
-        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+        // One fresh entry per touched variable (the pop order depends only on the entries'
+        // (cost, index), not on the order they were pushed in).
         for (int j : touched)
-          if (red_integer[j] && !sys.fixed(j))
+          if (red_integer[j] && !sys.fixed(j) && requeued[j] != res.rounding_steps) {
+            requeued[j] = res.rounding_steps;
             heap.push({rounding_cost(options.rounding_cost, y[j], stiffness[j]), j, ++version[j]});
+          }
         y_exact = false;
         // Stale entries pile up (one per touch); compact the queue when they dominate.
         if (heap.size() > 4 * static_cast<size_t>(left) + 1024) rebuild();

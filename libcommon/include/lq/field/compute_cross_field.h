@@ -52,7 +52,10 @@ struct FieldOptions {
   //! Opposite-sign cone pairs closer than cone_spacing x s are cancelled (lq/field/cone_spacing.h);
   //! 0 = off. Units of s.
   double cone_spacing = 1.0;
-  //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h).
+  //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h). Multiple rounding
+  //! (rounding.multiple_rounding_threshold, lq-field --multiple-rounding) is off by default: it
+  //! takes far fewer rounding steps, but the re-factorizations it needs cost as much as the
+  //! Gauss-Seidel updates it saves.
   MixedIntegerOptions rounding;
 };
 
@@ -87,6 +90,7 @@ struct FieldStats {
   int integer_variables = 0;    //!< MIQ period jumps left to the solver (0 for smoothest)
   int fixed_jumps = 0;          //!< MIQ jumps fixed between constrained faces
   int rounding_steps = 0;       //!< MIQ greedy steps
+  int rounding_full_solves = 0; //!< MIQ sparse factorizations (relaxed, re-solves, final)
   int solver_iterations = 0;    //!< smoothest: inverse power iterations
   double energy = 0;            //!< E_smooth = sum_e w_e gamma_e^2 of the final field and jumps
   double max_deviation = 0;     //!< max_e |gamma_e|, radians
