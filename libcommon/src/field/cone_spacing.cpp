@@ -200,33 +200,6 @@ std::vector<Pair> crowded_cones(const TriMesh& mesh, const std::vector<int>& con
   return out;
 }
 
-double nearest_other(const TriMesh& mesh, const std::vector<int>& cones, int a) {
-  double best = kInf;
-  for (int b : cones)
-    if (b != a) best = std::min(best, distance(mesh, a, b));
-  return best;
-}
-
-// Interior vertices between `from` and `to` spacings from a along the mesh (r grown from a) and
-// at least one spacing from every other cone in space, farthest from the crowding neighbour first.
-std::vector<int> spread_targets(const TriMesh& mesh, const Reach& r, const std::vector<int>& cones,
-                                const std::vector<int>& quarters, int a, int neighbour, double from, double to,
-                                double spacing) {
-  std::vector<std::pair<double, int>> targets;
-  for (auto v : mesh.vertices()) {
-    const int c = v.idx();
-    if (!(r.dist[c] >= from * spacing && r.dist[c] < to * spacing) || mesh.is_boundary(v) || quarters[c] != 0)
-      continue;
-    bool free = true;
-    for (int b : cones) free &= b == a || distance(mesh, b, c) >= spacing;
-    if (free) targets.push_back({-distance(mesh, neighbour, c), c});
-  }
-  std::sort(targets.begin(), targets.end());
-  std::vector<int> out;
-  for (const auto& t : targets) out.push_back(t.second);
-  return out;
-}
-
 int spread_crowded_cones(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen::VectorXd& weights,
                          const std::vector<char>& fixed, std::vector<int>& quarters, Eigen::VectorXd& theta,
                          std::vector<int>& period_jump, const ConeSpacingOptions& options) {
@@ -237,26 +210,27 @@ int spread_crowded_cones(const TriMesh& mesh, const Eigen::VectorXd& kappa, cons
   for (const Pair& crowd : crowded_cones(mesh, cones, options.spacing)) {
     const int a = crowd.a;
     if (mesh.is_boundary(mesh.vertex_handle(a)) || std::abs(quarters[a]) != 1) continue;
-    // The other cone of the pair may have moved away already: then this one stays.
-    if (nearest_other(mesh, cones, a) >= options.spacing) continue;
+    const Reach r = dijkstra(mesh, fixed, {a}, options.move_reach * options.spacing, false);
+    // Targets: interior vertices at least one spacing from a along the mesh and from every other
+    // cone in space, farthest from the crowding neighbour first.
+    std::vector<std::pair<double, int>> targets;
+    for (auto v : mesh.vertices()) {
+      const int c = v.idx();
+      if (!(r.dist[c] >= options.spacing && r.dist[c] < kInf) || mesh.is_boundary(v) || quarters[c] != 0) continue;
+      bool free = true;
+      for (int b : cones) free &= b == a || distance(mesh, b, c) >= options.spacing;
+      if (free) targets.push_back({-distance(mesh, crowd.b, c), c});
+    }
+    std::sort(targets.begin(), targets.end());
     const int sign = quarters[a] > 0 ? 1 : -1;
-    // Rings of growing reach: the nearest free place first, a farther one only where the nearer
-    // ones are taken (a thin part crowded with cones).
-    bool done = false;
-    for (double from = 1.0, to = options.move_reach; !done && from < options.max_move_reach;
-         from = to, to = std::min(2 * to, options.max_move_reach)) {
-      const Reach r = dijkstra(mesh, fixed, {a}, to * options.spacing, false);
-      const std::vector<int> targets = spread_targets(mesh, r, cones, quarters, a, crowd.b, from, to, options.spacing);
-      for (size_t k = 0; k < targets.size() && k < static_cast<size_t>(options.move_tries); ++k) {
-        const int c = targets[k];
-        if (!try_transfer(mesh, kappa, weights, fixed, r, a, c, sign, theta, period_jump, options)) continue;
-        quarters[c] = quarters[a];
-        quarters[a] = 0;
-        *std::find(cones.begin(), cones.end(), a) = c;
-        ++moved;
-        done = true;
-        break;
-      }
+    for (size_t k = 0; k < targets.size() && k < static_cast<size_t>(options.move_tries); ++k) {
+      const int c = targets[k].second;
+      if (!try_transfer(mesh, kappa, weights, fixed, r, a, c, sign, theta, period_jump, options)) continue;
+      quarters[c] = quarters[a];
+      quarters[a] = 0;
+      *std::find(cones.begin(), cones.end(), a) = c;
+      ++moved;
+      break;
     }
   }
   return moved;

@@ -1,5 +1,4 @@
 // Cone spacing: opposite-sign pairs closer than the spacing cancel, the index sum stays chi.
-#include <algorithm>
 #include <cmath>
 
 #include <Eigen/SparseCholesky>
@@ -164,53 +163,6 @@ TEST(ConeSpacing, ClusterOfThreeIsSpreadToTheSpacing) {
   const NearestConeDistances nd = nearest_cone_distances(mesh, after, s, s);
   EXPECT_EQ(nd.below, 0);
   EXPECT_GE(nd.min, 1.0);
-}
-
-TEST(ConeSpacing, ACrowdedThinStripSendsConesToTheNextRing) {
-  // A strip 3 x 0.1, s = 0.1: every free place within 1.5 s of the pair at x = 1.5 is closer than s
-  // to one of the two cones planted 1.25 s to either side, so a cone must go farther to get room.
-  const TriMesh mesh = test::make_grid(120, 4, 3.0, 0.1);
-  const double s = 0.1;
-  FieldOptions o;
-  o.cone_spacing = 0;
-  const CrossField field = compute_cross_field(mesh, face_normals(mesh), o);
-  std::vector<int> p = field.period_jump;
-  const double cones[4] = {1.5, 1.55, 1.5 - 0.125, 1.55 + 0.125};
-  const double partners[4] = {0.3, 0.6, 2.4, 2.7};
-  for (int k = 0; k < 4; ++k)
-    plant_pair(mesh, p, nearest_vertex(mesh, cones[k], 0.05), nearest_vertex(mesh, partners[k], 0.05));
-  const Eigen::VectorXd kappa = transport_angles(mesh, field.normals, field.reference);
-  Eigen::VectorXd theta = smoothest_angles(mesh, kappa, field.constrained, field.theta, p);
-  const Eigen::VectorXd K = gaussian_curvature(mesh, field.normals);
-  std::vector<int> q = vertex_indices(mesh, field.normals, field.reference, theta, kappa, p, K).quarters;
-  auto cones_of = [&](const std::vector<int>& quarters) {
-    std::vector<Singularity> c;
-    for (size_t v = 0; v < quarters.size(); ++v)
-      if (quarters[v]) c.push_back({int(v), quarters[v]});
-    return c;
-  };
-  ASSERT_EQ(cones_of(q).size(), 12u) << "four corners, four +1/4, four -1/4";
-  const std::vector<int> before = q;
-  ConeSpacingOptions spacing;
-  spacing.spacing = s;
-  const ConeSpacingResult r = cancel_close_cone_pairs(mesh, kappa, Eigen::VectorXd::Ones(mesh.n_edges()),
-                                                      field.constrained, q, theta, p, spacing);
-  EXPECT_GE(r.cones_moved, 1);
-  const std::vector<int> again = vertex_indices(mesh, field.normals, field.reference, theta, kappa, p, K).quarters;
-  EXPECT_EQ(again, q) << "the indices follow the new jumps";
-  int sum = 0;
-  for (const Singularity& c : cones_of(again)) sum += c.quarters;
-  EXPECT_EQ(sum, 4);
-  EXPECT_EQ(nearest_cone_distances(mesh, cones_of(again), s, s).below, 0);
-  // Some cone left the first ring: it sits at least 1.5 s from every planted position.
-  double farthest = 0;
-  for (const Singularity& c : cones_of(again)) {
-    if (before[c.vertex] != 0) continue;
-    double nearest = 1e300;
-    for (double x : cones) nearest = std::min(nearest, std::abs(mesh.point(mesh.vertex_handle(c.vertex))[0] - x));
-    farthest = std::max(farthest, nearest);
-  }
-  EXPECT_GE(farthest, 1.5 * s - 1e-9) << "with only the first ring (1 to 1.5 s) nothing could move";
 }
 
 TEST(ConeSpacing, PairFartherThanTheSpacingStays) {

@@ -22,15 +22,12 @@ struct ConeSpacingOptions {
   double max_energy_rise = 2.4674011002723395;
   //! The angles are re-solved on the faces within this many spacings of the pair's path.
   double region_factor = 2.0;
-  //! Spread what is left: a cone with another cone closer than the spacing (unless that one moved
-  //! away already) moves to a vertex between 1 and move_reach spacings away (along the mesh) that is
-  //! at least one spacing from every other cone, the candidates farthest from its crowding neighbour
-  //! first (at most move_tries of them), kept under the same energy rule. Where no such vertex takes
-  //! it (a thin part crowded with cones), the next ring out is tried, each twice as far as the
-  //! last, up to max_move_reach spacings.
+  //! Spread what is left: a cone with another cone closer than the spacing moves to a vertex
+  //! between 1 and move_reach spacings away (along the mesh) that is at least one spacing from every
+  //! other cone, the candidates farthest from its crowding neighbour first (at most move_tries of
+  //! them), kept under the same energy rule.
   bool spread = true;
   double move_reach = 1.5;
-  double max_move_reach = 3.0;
   int move_tries = 3;
 };
 
