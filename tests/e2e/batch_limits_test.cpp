@@ -22,16 +22,6 @@ namespace {
 
 const std::string kMesh = "bumpy_small_2k";
 
-std::string makefile() { return fs::canonical(lq::test::test_data("../../Makefile.pipeline")).string(); }
-std::string bin_dir() { return fs::path(lq::test::tool_path("lq-normals")).parent_path().string(); }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // A field stage that starts its atomic write (OUT.tmp-PID) and then never finishes.
 std::string write_sleeping_stage(const std::string& dir) {
   const std::string path = dir + "/sleeping-stage";
@@ -43,7 +33,7 @@ std::string write_sleeping_stage(const std::string& dir) {
 }
 
 std::string make_cmd(const std::string& dir, const std::string& args) {
-  return "make --no-print-directory -f " + makefile() + " BIN=" + bin_dir() + " OUT=" + dir + "/out S=5% " + args;
+  return "make --no-print-directory -f " + lq::test::pipeline_makefile() + " BIN=" + lq::test::tool_dir() + " OUT=" + dir + "/out S=5% " + args;
 }
 
 // Every file of OUT whose name starts with `prefix` (hidden files included).
@@ -92,7 +82,7 @@ TEST(PipelineLimits, AStageOverMemoryIsReportedAsMemoryInTheBatchSummary) {
   const nlohmann::json rec = lq::test::read_json(dir + "/out/.a.field.run.json");
   EXPECT_EQ(rec["status"], "memory");
   EXPECT_EQ(rec["memory_mb"], 24);
-  EXPECT_NE(slurp(dir + "/out/a.log").find("run-stage: field memory:"), std::string::npos) << slurp(dir + "/out/a.log");
+  EXPECT_NE(lq::test::file_text(dir + "/out/a.log").find("run-stage: field memory:"), std::string::npos) << lq::test::file_text(dir + "/out/a.log");
 }
 
 TEST(PipelineLimits, ALimitThatIsNotANumberIsRefusedBeforeAnythingRuns) {

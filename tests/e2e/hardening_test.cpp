@@ -324,8 +324,6 @@ TEST(HardeningSizing, ASizingFieldAloneGoesThroughThePipeline) {
 
 namespace {
 
-std::string makefile() { return fs::canonical(lq::test::test_data("../../Makefile.pipeline")).string(); }
-
 // Names that would run `touch X` or create X if the Makefile let make or the shell read them.
 const char* const kHostileNames[] = {"d`touch X`.obj", "c&touch X&.obj", "e>X.obj", "g$(shell touch X).obj",
                                      "h;touch X;.obj", "a b.off", "q'x.off", "n\nl.off"};
@@ -345,7 +343,7 @@ TEST(HardeningMakefile, AnUnsafeInIsRefusedBeforeAnythingRuns) {
     std::string quoted = "'";
     for (char c : name) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
     quoted += "'";
-    const auto r = run_command("cd " + d + " && make --no-print-directory -f " + makefile() + " OUT=out IN=" + quoted);
+    const auto r = run_command("cd " + d + " && make --no-print-directory -f " + lq::test::pipeline_makefile() + " OUT=out IN=" + quoted);
     EXPECT_NE(r.exit_code, 0) << name;
     EXPECT_NE(r.err.find("refused"), std::string::npos) << name << ": " << r.err;
     EXPECT_FALSE(fs::exists(d + "/X")) << name << " ran a command";
@@ -362,7 +360,7 @@ TEST(HardeningMakefile, ABatchReportsRefusedNamesAndRunsTheOthers) {
   fs::copy_file(mesh(), d + "/mesh.off");  // what the second half of "a b.off" would find
   const auto before = files_under(d);
   const std::string bin = fs::path(lq::test::tool_path("lq-normals")).parent_path().string();
-  const auto r = run_command("cd " + d + " && make --no-print-directory -f " + makefile() + " BIN=" + bin +
+  const auto r = run_command("cd " + d + " && make --no-print-directory -f " + lq::test::pipeline_makefile() + " BIN=" + bin +
                              " OUT=out S=10% BATCH_STATS= batch DIR=meshes");
   EXPECT_NE(r.exit_code, 0) << "a refused mesh fails the batch";
   EXPECT_TRUE(fs::exists(d + "/out/ok.quads.obj")) << r.err;

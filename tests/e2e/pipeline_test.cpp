@@ -27,16 +27,6 @@ namespace {
 
 const std::string kMesh = "bumpy_small_2k";
 
-std::string makefile() { return fs::canonical(lq::test::test_data("../../Makefile.pipeline")).string(); }
-std::string bin_dir() { return fs::path(lq::test::tool_path("lq-normals")).parent_path().string(); }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // A stand-in stage: `fake [-q] IN -o OUT [flags]` appends "OUT" to DIR/calls.log, copies IN to OUT
 // and writes a sidecar; fails with exit 3 when IN's name contains "bad".
 std::string write_fake_stage(const std::string& dir) {
@@ -53,7 +43,7 @@ std::string write_fake_stage(const std::string& dir) {
 
 // The make command for one test: real lq-normals, the other stages stand-ins unless `real_tools`.
 std::string make_cmd(const std::string& dir, const std::string& fake, const std::string& args) {
-  std::string cmd = "make --no-print-directory -f " + makefile() + " BIN=" + bin_dir() + " OUT=" + dir + "/out THUMBNAILS=";  // report thumbnails: tests/batch
+  std::string cmd = "make --no-print-directory -f " + lq::test::pipeline_makefile() + " BIN=" + lq::test::tool_dir() + " OUT=" + dir + "/out THUMBNAILS=";  // report thumbnails: tests/batch
   if (!fake.empty())
     cmd += " FIELD_TOOL=" + fake + " PARAM_TOOL=" + fake + " EXTRACT_TOOL=" + fake + " RELAX_TOOL=" + fake;
   return cmd + " " + args;
@@ -61,7 +51,7 @@ std::string make_cmd(const std::string& dir, const std::string& fake, const std:
 
 std::vector<std::string> calls(const std::string& dir) {
   std::vector<std::string> v;
-  std::istringstream in(slurp(dir + "/calls.log"));
+  std::istringstream in(lq::test::file_text(dir + "/calls.log"));
   for (std::string line; std::getline(in, line);) v.push_back(line);
   fs::remove(dir + "/calls.log");
   return v;
@@ -155,7 +145,7 @@ TEST(Pipeline, ChangingAStagesFlagsReRunsThatStageAndTheLaterOnes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(calls(dir), (std::vector<std::string>{kMesh + ".param.ply", kMesh + ".quads.obj", kMesh + ".relaxed.obj"}));
   EXPECT_EQ(mtime(dir + "/out/" + kMesh + ".normals.ply"), normals);
-  EXPECT_NE(slurp(dir + "/out/." + kMesh + ".param.args").find("--stiffening=2"), std::string::npos);
+  EXPECT_NE(lq::test::file_text(dir + "/out/." + kMesh + ".param.args").find("--stiffening=2"), std::string::npos);
 }
 
 TEST(Pipeline, AStageFileWrittenElsewhereIsUsedInsteadOfTheStage) {
@@ -167,8 +157,8 @@ TEST(Pipeline, AStageFileWrittenElsewhereIsUsedInsteadOfTheStage) {
   auto r = run_command(make_cmd(dir, fake, base));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(calls(dir), (std::vector<std::string>{kMesh + ".param.ply", kMesh + ".quads.obj", kMesh + ".relaxed.obj"}));
-  EXPECT_EQ(slurp(dir + "/out/" + kMesh + ".field.ply"), "a field from another tool\n");
-  EXPECT_EQ(slurp(dir + "/out/" + kMesh + ".quads.obj"), "a field from another tool\n");
+  EXPECT_EQ(lq::test::file_text(dir + "/out/" + kMesh + ".field.ply"), "a field from another tool\n");
+  EXPECT_EQ(lq::test::file_text(dir + "/out/" + kMesh + ".quads.obj"), "a field from another tool\n");
 }
 
 TEST(Pipeline, RelaxZeroStopsAtTheRawExtraction) {
@@ -217,7 +207,7 @@ TEST(Pipeline, AFailingMeshInABatchDoesNotStopTheOthers) {
   EXPECT_NE(r.out.find("| c.off | ok |"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("| b_broken.obj | failed: normals |"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("lq-normals: error:"), std::string::npos) << r.out;
-  EXPECT_NE(slurp(dir + "/out/b_broken.log").find("lq-normals: error:"), std::string::npos);
+  EXPECT_NE(lq::test::file_text(dir + "/out/b_broken.log").find("lq-normals: error:"), std::string::npos);
 
   // A failure in a later stage is reported at that stage; the figures of earlier ones are kept.
   fs::remove(meshes + "/b_broken.obj");
@@ -249,7 +239,7 @@ TEST(Pipeline, CleanRemovesOnlyThePipelinesFiles) {
 }
 
 TEST(Pipeline, HelpListsTheVariables) {
-  const auto r = run_command("make --no-print-directory -f " + makefile() + " help");
+  const auto r = run_command("make --no-print-directory -f " + lq::test::pipeline_makefile() + " help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* v : {"IN=", "OUT=", "S=", "QUADS=", "SIGMA=", "BIN=", "NORMALS_FLAGS", "FIELD_FLAGS", "PARAM_FLAGS",
                         "EXTRACT_FLAGS", "RELAX_FLAGS", "RELAX=", "FIELD_TOOL", "batch", "DIR="})
@@ -347,7 +337,7 @@ std::string script(const std::string& name) {
 
 std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
-  std::istringstream in(slurp(path));
+  std::istringstream in(lq::test::file_text(path));
   for (std::string line; std::getline(in, line);) {
     rows.emplace_back();
     std::string cell;
@@ -361,11 +351,11 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 TEST(Scripts, CompareRunsOursTheBaselinesAndAnExternalTool) {
   const std::string dir = lq::test::temp_dir("compare");
   const std::string ext = "copy=" + lq::test::tool_path("lq-smooth") + " -q {in} -o {out} --iterations 0";
-  const auto r = run_command(script("compare") + " --bin " + bin_dir() + " --out " + dir + " -S 5% --iterations 0,30 " +
+  const auto r = run_command(script("compare") + " --bin " + lq::test::tool_dir() + " --out " + dir + " -S 5% --iterations 0,30 " +
                              "--external '" + ext + "' " + lq::test::test_data(kMesh + ".off"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = read_csv(dir + "/compare.csv");
-  ASSERT_EQ(rows.size(), 6u) << slurp(dir + "/compare.csv");  // header, ours, ours + relax, miq, smooth-30, copy
+  ASSERT_EQ(rows.size(), 6u) << lq::test::file_text(dir + "/compare.csv");  // header, ours, ours + relax, miq, smooth-30, copy
   const auto& h = rows[0];
   auto col = [&](const std::string& name) { return size_t(std::find(h.begin(), h.end(), name) - h.begin()); };
   ASSERT_LT(col("singularities"), h.size());
@@ -374,7 +364,7 @@ TEST(Scripts, CompareRunsOursTheBaselinesAndAnExternalTool) {
     const auto& row = rows[k + 1];
     ASSERT_EQ(row.size(), h.size());
     EXPECT_EQ(row[col("method")], methods[k]);
-    EXPECT_EQ(row[col("status")], "ok") << methods[k] << ": " << slurp(dir + "/compare.csv");
+    EXPECT_EQ(row[col("status")], "ok") << methods[k] << ": " << lq::test::file_text(dir + "/compare.csv");
     EXPECT_EQ(row[col("genus_in")], "0") << methods[k];
     EXPECT_FALSE(row[col("hausdorff")].empty()) << methods[k];
     EXPECT_FALSE(row[col("seconds")].empty()) << methods[k];
@@ -386,16 +376,16 @@ TEST(Scripts, CompareRunsOursTheBaselinesAndAnExternalTool) {
   }
   EXPECT_EQ(rows[5][col("faces")], "2496") << "the external tool's output (a copy) is scored by lq-stats";
   EXPECT_EQ(rows[2][col("faces")], rows[1][col("faces")]) << "lq-relax keeps the faces";
-  EXPECT_NE(slurp(dir + "/compare.md").find("| ours |"), std::string::npos);
+  EXPECT_NE(lq::test::file_text(dir + "/compare.md").find("| ours |"), std::string::npos);
 }
 
 TEST(Scripts, BenchMeasuresWallTimeAndPeakMemoryAgainstAReadWriteBaseline) {
   const std::string dir = lq::test::temp_dir("bench");
-  const auto r = run_command(script("bench") + " --bin " + bin_dir() + " --out " + dir +
+  const auto r = run_command(script("bench") + " --bin " + lq::test::tool_dir() + " --out " + dir +
                              " --tools normals,smooth -S 5% " + lq::test::test_data(kMesh + ".off"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = read_csv(dir + "/bench.csv");
-  ASSERT_EQ(rows.size(), 5u) << slurp(dir + "/bench.csv");  // header, baseline, gaussian, diffusion, smooth
+  ASSERT_EQ(rows.size(), 5u) << lq::test::file_text(dir + "/bench.csv");  // header, baseline, gaussian, diffusion, smooth
   const auto& h = rows[0];
   auto col = [&](const std::string& name) { return size_t(std::find(h.begin(), h.end(), name) - h.begin()); };
   EXPECT_EQ(rows[1][col("tool")], "baseline (read+write)");

@@ -3,6 +3,9 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include "test_meshes.h"
 
 namespace lq::test {
 
@@ -31,6 +34,19 @@ std::string param_name(const std::string& file) {
   for (auto& c : n)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return n;
+}
+
+std::string pipeline_makefile() {
+  return std::filesystem::canonical(test_data("../../Makefile.pipeline")).string();
+}
+
+std::string tool_dir() { return std::filesystem::path(tool_path("lq-normals")).parent_path().string(); }
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace lq::test

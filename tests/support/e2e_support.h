@@ -15,5 +15,11 @@ namespace lq::test {
 nlohmann::json read_json(const std::string& path);
 //! \brief A GoogleTest parameter name from a file name ("a-b.obj" -> "a_b_obj").
 std::string param_name(const std::string& file);
+//! \brief Makefile.pipeline of this source tree, as an absolute path.
+std::string pipeline_makefile();
+//! \brief The folder of the built tools (what the Makefile's BIN= takes).
+std::string tool_dir();
+//! \brief The whole content of a text file ("" when it cannot be read).
+std::string file_text(const std::string& path);
 
 }  // namespace lq::test

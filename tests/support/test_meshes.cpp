@@ -242,4 +242,17 @@ std::string temp_dir(const std::string& tag) {
   return base.string();
 }
 
+QuadMesh polygon_mesh_of(const TriMesh& mesh) {
+  QuadMesh q;
+  q.vertices.resize(Eigen::Index(mesh.n_vertices()), 3);
+  for (auto v : mesh.vertices())
+    for (int k = 0; k < 3; ++k) q.vertices(v.idx(), k) = mesh.point(v)[k];
+  for (auto f : mesh.faces()) {
+    std::vector<int> ids;
+    for (auto v : mesh.fv_range(f)) ids.push_back(v.idx());
+    q.faces.push_back(ids);
+  }
+  return q;
+}
+
 }  // namespace lq::test

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "lq/mesh/mesh_types.h"
+#include "lq/mesh/quad_mesh.h"
 
 namespace lq::test {
 
@@ -46,6 +47,9 @@ void displace_randomly(TriMesh& mesh, double amplitude, unsigned seed = 1);
 //! \brief Path of a file in ../shared/data (the public test meshes).
 std::string shared_data(const std::string& name);
 //! \brief Path of a file bundled in tests/data.
+//! \brief The same faces and vertices as a polygon mesh (what the metrics take of a quad mesh).
+QuadMesh polygon_mesh_of(const TriMesh& mesh);
+
 std::string test_data(const std::string& name);
 //! \brief Path of an executable built by this project (build/bin/<name>).
 std::string tool_path(const std::string& name);

@@ -13,17 +13,6 @@
 namespace lq {
 namespace {
 
-QuadMesh quads_of(const TriMesh& mesh) {
-  QuadMesh q;
-  q.vertices.resize(Eigen::Index(mesh.n_vertices()), 3);
-  for (auto v : mesh.vertices()) q.vertices.row(v.idx()) = to_eigen(mesh.point(v)).transpose();
-  for (auto f : mesh.faces()) {
-    std::vector<int> ids;
-    for (auto v : mesh.fv_range(f)) ids.push_back(v.idx());
-    q.faces.push_back(ids);
-  }
-  return q;
-}
 
 void expect_identical(const HausdorffDistance& a, const HausdorffDistance& b) {
   EXPECT_EQ(a.output_to_input, b.output_to_input);
@@ -38,7 +27,7 @@ TEST(HausdorffParallel, SameFiguresForAnyThreadCount) {
   TriMesh input = test::make_icosphere(4);  // 5120 faces: several sample chunks each way
   TriMesh other = test::make_icosphere(4);
   test::displace_randomly(other, 0.02, 3);
-  const QuadMesh q = quads_of(other);
+  const QuadMesh q = lq::test::polygon_mesh_of(other);
   HausdorffOptions o;
   o.threads = 1;
   const HausdorffDistance one = hausdorff_distance(q, input, o);
@@ -57,7 +46,7 @@ TEST(HausdorffParallel, KnownDistanceWithManySamples) {
   for (auto v : lifted.vertices()) lifted.point(v)[2] += t;
   HausdorffOptions o;
   o.threads = 2;
-  const HausdorffDistance h = hausdorff_distance(quads_of(lifted), input, o);
+  const HausdorffDistance h = hausdorff_distance(lq::test::polygon_mesh_of(lifted), input, o);
   const double diag = std::sqrt(72.0);
   EXPECT_NEAR(h.output_to_input, t / diag, 1e-12);
   EXPECT_NEAR(h.mean_output_to_input, t / diag, 1e-12);
@@ -67,7 +56,7 @@ TEST(HausdorffParallel, KnownDistanceWithManySamples) {
 TEST(HausdorffParallel, CallersInputTreeGivesTheSameFigures) {
   const TriMesh input = test::make_torus(2.0, 0.5, 40, 20);
   TriMesh other = test::make_torus(2.0, 0.5, 30, 15);
-  const QuadMesh q = quads_of(other);
+  const QuadMesh q = lq::test::polygon_mesh_of(other);
   const SurfaceProjector surface(input);
   expect_identical(hausdorff_distance(q, input, surface), hausdorff_distance(q, input));
 }

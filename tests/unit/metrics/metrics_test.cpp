@@ -51,17 +51,6 @@ QuadMesh torus_quads(int n, int m) {
   return q;
 }
 
-QuadMesh from_tri(const TriMesh& mesh) {
-  QuadMesh q;
-  q.vertices.resize(Eigen::Index(mesh.n_vertices()), 3);
-  for (auto v : mesh.vertices()) q.vertices.row(v.idx()) = to_eigen(mesh.point(v)).transpose();
-  for (auto f : mesh.faces()) {
-    std::vector<int> ids;
-    for (auto v : mesh.fv_range(f)) ids.push_back(v.idx());
-    q.faces.push_back(ids);
-  }
-  return q;
-}
 
 TEST(MeshTopology, CubeOfSixQuads) {
   const MeshTopology t = mesh_topology(cube_quads());
@@ -207,7 +196,7 @@ TEST(QualityReport, ShearedGridAngles) {
 
 TEST(HausdorffDistance, OfAMeshToItselfIsZero) {
   const TriMesh sphere = test::make_icosphere(2);
-  const HausdorffDistance h = hausdorff_distance(from_tri(sphere), sphere);
+  const HausdorffDistance h = hausdorff_distance(lq::test::polygon_mesh_of(sphere), sphere);
   EXPECT_NEAR(h.symmetric, 0.0, 1e-12);
   EXPECT_NEAR(h.bbox_diagonal, 2 * std::sqrt(3.0), 1e-6);
   EXPECT_GT(h.output_samples, 0);
