@@ -26,7 +26,6 @@ constexpr double kMinEdgeFraction = 0.05;  // of s: no edge is shortened below t
 constexpr double kStillFraction = 1e-3;    // of s: a vertex moving less than this did not move
 constexpr double kMaxStepFraction = 0.25;  // of s: one Newton step is at most this long
 constexpr double kLowJacobian = 0.2;       // RelaxStats::low_quads counts quads below this
-constexpr double kCellFraction = 0.25;     // of s: grid cells of the first closest-point search
 
 // A quad corner the vertex belongs to: quad q, corner slot (0..3) of the vertex in it.
 struct Incidence {
@@ -82,7 +81,7 @@ class Relaxer {
 
 Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o,
                  const Eigen::VectorXd* sizing)
-    : quads_(quads), input_(input), s_(s), options_(o), surface_(input, kCellFraction * s),
+    : quads_(quads), input_(input), s_(s), options_(o), surface_(input),
       curves_(feature_curves(input, o.feature_angle_deg)) {
   const double l = o.reference_length > 0 ? o.reference_length : s;
   energy_.inverse_length2 = 1.0 / (l * l);

@@ -1,10 +1,10 @@
 #pragma once
 //! \file input_surface.h
 //! \brief The input triangle mesh as the relaxation queries it: closest points found once from
-//! scratch (a uniform grid of cells hashed into buckets, built in linear time), then, as a vertex
-//! moves, by walking across adjacent faces from where it was. The walk keeps a vertex on its own
-//! sheet of the surface: a thin part's other side, however close in space, is never reached
-//! unless it is connected through faces nearer than the vertex's previous foot point.
+//! scratch (the AABB tree of SurfaceProjector), then, as a vertex moves, by walking across
+//! adjacent faces from where it was. The walk keeps a vertex on its own sheet of the surface: a
+//! thin part's other side, however close in space, is never reached unless it is connected
+//! through faces nearer than the vertex's previous foot point.
 
 #include <vector>
 
@@ -18,13 +18,11 @@ namespace lq::relax {
 class InputSurface {
  public:
   //! \param[in] mesh the input triangle mesh; it must outlive this object.
-  //! \param[in] cell_size edge of the grid cells (model units, > 0); it is raised to twice the
-  //!   mean triangle size when that is larger, so that a cell holds a few faces.
   //! \throw InputError if the mesh has no face of positive area.
-  InputSurface(const TriMesh& mesh, double cell_size);
+  explicit InputSurface(const TriMesh& mesh);
 
   //! \brief The closest point of the surface to `x` over all faces of positive area (ties: the
-  //! lowest face index). SurfacePoint::triangle is the face index.
+  //! tree's deterministic first). SurfacePoint::triangle is the face index.
   SurfacePoint closest(const Eigen::Vector3d& x) const;
   //! \brief Where a point that moved from `from` to x lies on its own sheet: from `from`'s face,
   //! step to the adjacent face nearest to x while it is nearer (a local minimum of the distance),
@@ -38,18 +36,14 @@ class InputSurface {
 
  private:
   Eigen::Vector3d closest_on_face(int f, const Eigen::Vector3d& x) const;
-  long cell_key(long i, long j, long k) const;
-  size_t bucket_of(long i, long j, long k) const;
-  void build_grid(double cell_size);
+  double distance_to_any_face(int f, const Eigen::Vector3d& x) const;
 
+  SurfaceProjector projector_;
   std::vector<Eigen::Vector3d> corner_;  // 3 per face
   std::vector<Eigen::Vector3d> normal_;
   std::vector<int> neighbour_;           // 3 per face: across edge i (corner i to i+1), -1 at a boundary
   std::vector<char> usable_;             // positive area
-  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3i cells_ = Eigen::Vector3i::Ones();  // grid extent in cells per axis
-  double cell_ = 1;
-  std::vector<int> bucket_start_, bucket_faces_;  // faces of bucket b: [start[b], start[b+1])
+  double scale_ = 1;                     // bounding-box diagonal: the unit of the walk's absolute slack
 };
 
 }  // namespace lq::relax
