@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "e2e_support.h"
+#include "implicit_meshes.h"
 #include "test_meshes.h"
 
 namespace fs = std::filesystem;
@@ -15,17 +16,6 @@ using lq::test::run_command;
 using lq::test::tool_path;
 
 namespace {
-
-void write_obj(const lq::TriMesh& m, const std::string& path) {
-  std::ofstream out(path);
-  out.precision(17);
-  for (const auto v : m.vertices()) out << "v " << m.point(v)[0] << " " << m.point(v)[1] << " " << m.point(v)[2] << "\n";
-  for (const auto f : m.faces()) {
-    out << "f";
-    for (const auto v : m.fv_range(f)) out << " " << v.idx() + 1;
-    out << "\n";
-  }
-}
 
 // lq-normals then lq-field on `mesh`; returns lq-field's result.
 lq::test::CommandResult normals_and_field(const std::string& mesh, const std::string& out, const std::string& normals_flags,
@@ -71,7 +61,7 @@ TEST(FieldTool, FandiskKeepsAllButItsConflictingFeatureEdgesAndItsMapIsClean) {
 
 TEST(FieldTool, CubeCornersAreFarApartAndTheResultIsClean) {
   const std::string dir = lq::test::temp_dir("field-cube");
-  write_obj(lq::test::make_cube(6), dir + "/cube.obj");
+  lq::test::write_obj(lq::test::mesh_soup(lq::test::make_cube(6)), dir + "/cube.obj");
   const auto r = normals_and_field(dir + "/cube.obj", dir + "/cube", "--relative-edge-length 0.2", "");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
@@ -87,7 +77,7 @@ TEST(FieldTool, CrowdedConesWarnEvenWithQuietAndTheSummarySaysDegraded) {
   const std::string dir = lq::test::temp_dir("field-crowded");
   lq::TriMesh m = lq::test::make_icosphere(4);
   lq::test::displace_randomly(m, 0.03, 1);
-  write_obj(m, dir + "/noisy.obj");
+  lq::test::write_obj(lq::test::mesh_soup(m), dir + "/noisy.obj");
   // sigma = 0 (stock MIQ) scatters cones; without cancellation many sit closer than s.
   const auto r = normals_and_field(dir + "/noisy.obj", dir + "/noisy", "--relative-edge-length 0.15 --sigma 0",
                                    "--cone-spacing 0");

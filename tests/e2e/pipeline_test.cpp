@@ -18,6 +18,7 @@
 #include "e2e_support.h"
 #include "lq/formats/read_mesh.h"
 #include "lq/mesh/face_geometry.h"
+#include "implicit_meshes.h"
 #include "test_meshes.h"
 
 namespace fs = std::filesystem;
@@ -294,17 +295,7 @@ TEST(Pipeline, StatsTargetScoresTheQuadMeshAndTheSummaryShowsIt) {
   const std::string dir = lq::test::temp_dir("pipeline-stats");
   const std::string fake = write_fake_stage(dir);
   const std::string cube = dir + "/cube.obj";
-  {
-    const lq::TriMesh m = lq::test::make_cube(4);
-    std::ofstream out(cube);
-    out.precision(17);
-    for (const auto v : m.vertices()) out << "v " << m.point(v)[0] << " " << m.point(v)[1] << " " << m.point(v)[2] << "\n";
-    for (const auto f : m.faces()) {
-      out << "f";
-      for (const auto v : m.fv_range(f)) out << " " << v.idx() + 1;
-      out << "\n";
-    }
-  }
+  lq::test::write_obj(lq::test::mesh_soup(lq::test::make_cube(4)), cube);
   std::ofstream(dir + "/six_quads.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
                                            "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
   const std::string extract = dir + "/fake-extract";
