@@ -14,6 +14,7 @@
 #include "lq/formats/write_polygon_mesh.h"
 #include "lq/metrics/edge_length_by_sizing.h"
 #include "lq/metrics/quality_report.h"
+#include "lq/metrics/surface_projector.h"
 #include "lq/relax/relax_quads.h"
 #include "lq/util/errors.h"
 #include "relax_inputs.h"
@@ -117,8 +118,9 @@ int main(int argc, char** argv) {
 
     const auto t0 = std::chrono::steady_clock::now();
     ctx.info("quality figures");
-    const QualityReport before = quality_report(in.quads, in.mesh.mesh, in.s);
-    const QualityReport after = quality_report(relaxed, in.mesh.mesh, in.s);
+    const SurfaceProjector input_tree(in.mesh.mesh);  // one tree for both reports
+    const QualityReport before = quality_report(in.quads, in.mesh.mesh, in.s, input_tree);
+    const QualityReport after = quality_report(relaxed, in.mesh.mesh, in.s, input_tree);
     const double quality_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (after.other_faces > 0)
       warn(std::to_string(after.other_faces) + " faces are not quads: they are kept and their vertices did not move");

@@ -4,7 +4,10 @@
 
 namespace lq {
 
-QualityReport quality_report(const QuadMesh& quads, const TriMesh& input, double s, const HausdorffOptions& options) {
+namespace {
+
+// Everything but the distance, which needs the input's closest-point tree.
+QualityReport report_without_distance(const QuadMesh& quads, const TriMesh& input, double s) {
   if (!(s > 0)) throw InputError("quality_report: the target edge length must be positive");
   QualityReport q;
   q.output = mesh_topology(quads);
@@ -22,7 +25,21 @@ QualityReport quality_report(const QuadMesh& quads, const TriMesh& input, double
   q.scaled_jacobian_p1 = e.scaled_jacobian_p1;
   q.scaled_jacobian_mean = e.scaled_jacobian_mean;
   q.inverted_quads = e.inverted_quads;
+  return q;
+}
+
+}  // namespace
+
+QualityReport quality_report(const QuadMesh& quads, const TriMesh& input, double s, const HausdorffOptions& options) {
+  QualityReport q = report_without_distance(quads, input, s);
   q.distance = hausdorff_distance(quads, input, options);
+  return q;
+}
+
+QualityReport quality_report(const QuadMesh& quads, const TriMesh& input, double s, const SurfaceProjector& surface,
+                             const HausdorffOptions& options) {
+  QualityReport q = report_without_distance(quads, input, s);
+  q.distance = hausdorff_distance(quads, input, surface, options);
   return q;
 }
 

@@ -40,4 +40,9 @@ struct QualityReport {
 QualityReport quality_report(const QuadMesh& quads, const TriMesh& input, double s,
                              const HausdorffOptions& options = {});
 
+//! \brief The same with the input's closest-point tree built by the caller (`surface` must be a
+//! SurfaceProjector of `input`), for callers that score several quad meshes against one input.
+QualityReport quality_report(const QuadMesh& quads, const TriMesh& input, double s, const SurfaceProjector& surface,
+                             const HausdorffOptions& options = {});
+
 }  // namespace lq
