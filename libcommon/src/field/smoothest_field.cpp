@@ -16,7 +16,7 @@ using SparseC = Eigen::SparseMatrix<Complex>;
 // The Hermitian system is factorized as is (half the size and a quarter of the fill of its real
 // 2n form) by Eigen's simplicial LDL^T with AMD ordering. CHOLMOD's complex path, through Eigen's
 // wrapper, rejected positive definite matrices in our tests (a jiggled flat disk with cotan
-// weights), and CHOLMOD on the real form was slower (82k faces: 1.1 s vs 0.75 s factorization).
+// weights), and CHOLMOD on the real form factorized more slowly.
 using Factor = Eigen::SimplicialLDLT<SparseC, Eigen::Lower, Eigen::AMDOrdering<int>>;
 }  // namespace
 

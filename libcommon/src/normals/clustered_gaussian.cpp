@@ -46,9 +46,8 @@ inline double exp_nonpositive(double x) {
 }
 
 constexpr double kTearRatio = 1.5;
-// Below this many faces in an average ball (π r² / mean face area), charts do not pay: on fandisk
-// and the dragon statue at s = 1% (13 and 26 faces per ball) both ways take the same time, on the
-// bunny scan (39) charts are 1.5x faster.
+// Below this many faces in an average ball (π r² / mean face area), charts do not pay: building a
+// chart costs as much as the few exact balls of its members (measurements: docs/RESULTS.md).
 constexpr double kMinBallFaces = 20;
 
 // The faces of one chart, as flat arrays for the inner loop over members.
@@ -116,8 +115,8 @@ struct Worker {
 // edges are far from its true edges); and at a boundary, where straight chart lines cut across
 // holes and concave rims that geodesics go around. A chart edge more than 1.5 times longer or
 // shorter than the true edge marks a tear (on developable surfaces the ratio is 1; the threshold
-// trades accuracy for speed: 1.25 sends 3.6x more faces to the exact path on the igea scan and
-// lowers the mean angle difference by a fifth only, see docs/RESULTS.md).
+// trades accuracy for speed: a tighter one sends several times more faces to the exact path for a
+// small gain in the angle difference, see docs/RESULTS.md).
 bool unreliable_face(const GeodesicBallMesh::Data& d, const ChartFace& cf) {
   const front::FaceCold& C = d.cold[cf.local];
   if (C.nb[0] < 0 || C.nb[1] < 0 || C.nb[2] < 0) return true;

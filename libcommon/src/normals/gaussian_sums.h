@@ -3,7 +3,7 @@
 //   S(f) = Σ_{f' ∈ B_r(f)} N(f') G_σ(f)(dist(c(f), c(f'))) area(f' ∩ B_r(f)),  r = radius_factor σ(f),
 // for every face with σ(f) > 0 (rows of faces with σ(f) = 0 hold N(f)). Two ways to get them:
 // one geodesic ball per face (exact_gaussian.cpp), or one geodesic chart per cluster of nearby
-// faces (clustered_gaussian.cpp, the default: an order of magnitude faster at the same result on a
+// faces (clustered_gaussian.cpp, the default: much faster on large balls, the same result on a
 // developable surface). Both are bitwise deterministic for any thread count.
 
 #include <vector>

@@ -132,7 +132,9 @@ double rounding_cost(RoundingCost kind, double y, double stiffness) {
 // integer variables. Fixing position p to v moves y by Sigma_{:,p} (v - y_p) / Sigma_pp and
 // replaces Sigma by Sigma - Sigma_{:,p} Sigma_{p,:} / Sigma_pp. The rank-one downdates are
 // delayed and applied in blocks (one matrix product per `kBlock` fixes): the current column is
-// Sigma_{:,p} - U U_{p,:}^T with U the pending scaled columns.
+// Sigma_{:,p} - U U_{p,:}^T with U the pending scaled columns. Only the lower triangle of Sigma
+// is kept, and each block drops the rows of the positions it fixed (their variance is gone), so
+// the work shrinks with the positions left.
 class DenseConditioning {
  public:
   explicit DenseConditioning(Eigen::MatrixXd sigma)
@@ -162,7 +164,7 @@ class DenseConditioning {
     col.tail(m - rp) = S_.col(rp).tail(m - rp);
     if (pending_ > 0) col.noalias() -= U_.leftCols(pending_) * U_.row(rp).head(pending_).transpose();
     const double s = col[rp];
-    if (!(s > 1e-300 * std::max(1.0, S_(rp, rp)))) {
+    if (!(s > 1e-300 * std::max(1.0, S_(rp, rp)))) {  // determined already: nothing to propagate
       y[p] = target;
       return;
     }

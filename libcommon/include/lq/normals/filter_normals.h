@@ -21,37 +21,28 @@
 //!     GeodesicBall instead. A tear is a face whose chart edges are more than 1.5× longer or
 //!     shorter than its true ones: fronts that went around a thin part or a cone meet there.
 //!     Near a boundary, straight chart lines would cut across holes that geodesics go around.
-//!   - When the average ball holds fewer than about 20 faces (π r² over the mean face area; e.g.
-//!     fandisk or the dragon statue at s = 1%), GeodesicBall is used throughout: charts do not
-//!     pay there.
+//!   - When the average ball holds fewer than about 20 faces (π r² over the mean face area),
+//!     GeodesicBall is used throughout: charts do not pay there.
 //!   - Identical to the per-face method on developable surfaces (tested: 1e-5° on a cylinder).
-//!   - Against it, measured on the scans at s = 1% and 3% (docs/RESULTS.md), the angle between
-//!     the two n̂ is 0.005–0.05° mean and at most 0.24° at the 95th percentile. It reaches a few
-//!     degrees at most, on faces whose normal the filter turns by 15–30°.
+//!   - Against it on curved surfaces the angle between the two n̂ is small on average and largest
+//!     on faces whose normal the filter turns far (figures: docs/RESULTS.md).
 //!
 //! Diffusion: backward-Euler heat flow of the three coordinates of the face normal field,
 //!   (M + L_κ) u = M N,  u = n̂ before renormalization,
 //! with M = diag(face areas) and L_κ the face-based (dual-edge, two-point flux) Laplacian whose
 //! edge weight is κ_e |e| / |c_i - c_j| (|c_i - c_j| = barycenter distance through the edge,
 //! unfolded), κ_e = (σ_i² + σ_j²)/4: for uniform σ this is one step of time t = σ²/2, the heat
-//! kernel whose variance matches G_σ. Solved by conjugate gradients (default: fastest, about 1 s
-//! per million faces of CPU time at s = 1% of the diagonal) or by one sparse Cholesky factorization
+//! kernel whose variance matches G_σ. Solved by conjugate gradients (default: fastest) or by one sparse Cholesky factorization
 //! (Solver::Direct; CHOLMOD when the library is built with LQ_HAVE_CHOLMOD, else Eigen's
 //! SimplicialLDLT) and 3·diffusion_steps solves. The one-step resolvent kernel has the same
 //! variance as G_σ but heavier tails; diffusion_steps > 1 splits t into equal steps (closer to
-//! the Gaussian). Measured against the Gaussian method (angle between the two n̂, degrees, mean /
-//! 95th percentile / max): smooth torus (R 1, r 0.4, σ = r/5) 0.57 / 0.89 / 0.90 (tested: mean < 1,
-//! max < 2); at s = 1% of the diagonal: igea scan 0.72 / 2.0 / 18, fandisk 0.48 / 2.5 / 10,
-//! bunny 1.3 / 3.6 / 9.9, Lucy 4.4 / 13 / 47; at s = 3% means of 1.3 to 7.9. The two agree on
+//! the Gaussian). Against the Gaussian method (angle between the two n̂; tested on a smooth torus:
+//! mean < 1°, max < 2°; figures on the shared meshes: docs/RESULTS.md) the two agree on
 //! smooth regions and differ near sharp and thin features (the resolvent's heavier tails reach
 //! past the Gaussian's truncation radius), so diffusion flips fewer faces on thin parts.
 //!
-//! Cost (scripts/bench-normals on this 2-core machine, idle; igea scan subdivided to 1.07M faces,
-//! s = 1% of the diagonal, 2 threads, 407 faces per ball):
-//! - Gaussian with clustered charts: 9.5 s wall, 17.6 s CPU.
-//! - Gaussian with one ball per face: 47.8 s wall.
-//! - Diffusion: 1.9 s wall, 3.0 s CPU.
-//! The Gaussian cost grows with the ball size, i.e. with (σ / edge length)². The charts' share of
+//! Cost (scripts/bench-normals; figures in docs/RESULTS.md): diffusion is the cheapest, the
+//! Gaussian with clustered charts next, one ball per face the dearest on large balls. The Gaussian cost grows with the ball size, i.e. with (σ / edge length)². The charts' share of
 //! it falls with the cluster size; what remains is per face pair (one exp) and per rim face (one
 //! exact clip).
 //!
@@ -90,7 +81,7 @@ struct NormalFilterOptions {
   Method method = Method::Gaussian;
   //! Gaussian only: how the geodesic distances are found. > 0: the sources are grouped into
   //! clusters of faces within cluster_radius · r of a seed face, and one geodesic chart from the
-  //! seed (geodesic_chart.h) gives the distances of all of them (an order of magnitude faster; the
+  //! seed (geodesic_chart.h) gives the distances of all of them (much faster on large balls; the
   //! same result on developable surfaces, see the accuracy note above). 0: one geodesic ball per
   //! face (geodesic_ball.h). In [0, 2].
   double cluster_radius = 1.0;

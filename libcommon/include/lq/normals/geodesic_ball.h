@@ -33,7 +33,7 @@
 //! - on a plane, distances of faces inside the ball and all partial areas are exact up to
 //!   rounding (their sum is πr² to 1e-9); faces beyond r cut by the rim within 0.1%;
 //! - on a sphere (icosphere, level 4) the barycenter distances are within 5% of the exact
-//!   geodesic distance beyond two edge lengths (measured: max 0.22%);
+//!   geodesic distance beyond two edge lengths;
 //! - distances are measured along the surface: a point across a thin gap or fold is reached only
 //!   around the connection (never by Euclidean shortcuts or edge hops);
 //! - near saddle vertices and boundary corners, where the true geodesic bends around a vertex, the
@@ -41,8 +41,8 @@
 //! Faces whose part inside the ball is empty are not listed. Faces the front reaches only through
 //! degenerate (zero-area) faces are reached through their edges (Dijkstra update), never NaN.
 //!
-//! Cost: about 0.2 µs of CPU per ball face (e.g. ~110 µs for a ball of 510 faces on this 2-core
-//! machine under load), O(ball) memory traffic, no allocation once the buffers are warm.
+//! Cost: linear in the ball's faces (plus its rim ring), O(ball) memory traffic, no allocation
+//! once the buffers are warm.
 
 #include <limits>
 #include <memory>
