@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
 #include "lq/relax/feature_curves.h"
 #include "lq/relax/input_surface.h"

@@ -5,7 +5,7 @@
 //! The queries run in parallel (HausdorffOptions::threads); the figures are the same for any
 //! thread count.
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
 #include "lq/metrics/surface_projector.h"
 

@@ -4,7 +4,7 @@
 //! lq-stats tool) report: topology of input and output, element quality, distance to the input
 //! (DESIGN.md, "What good means").
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
 #include "lq/metrics/element_quality.h"
 #include "lq/metrics/hausdorff_distance.h"

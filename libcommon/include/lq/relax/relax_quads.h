@@ -22,7 +22,7 @@
 //! Vertices that stay put: the corners of the curve network, vertices of non-quad faces, quad
 //! mesh boundary vertices that are not on an input boundary (holes of the extraction).
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
 #include "lq/util/progress.h"
 
