@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "cli/option_names.h"
 #include "cli/run_tool.h"
 #include "lq/formats/atomic_file.h"
 #include "lq/formats/read_edge_list.h"
@@ -23,24 +24,27 @@ int main(int argc, char** argv) {
                "Reads a field stage file (lq.field/1), writes OUT (lq.param/1) and its .json sidecar."};
   std::string input, output, features;
   double s = 0;
-  int stiffening = 0, per_step = 1;
-  bool ascii = false, no_boundary = false, no_repair = false, separate_cones = false;
+  bool ascii = false;
+  // Each option is bound to its ParamOptions member, so the default --help shows is the struct's.
+  ParamOptions options;
   app.add_option("input", input, "Field stage file NAME.field.ply (from lq-field)")->required();
   app.add_option("-o,--output", output, "Output stage file, e.g. NAME.param.ply")->required();
   auto* s_opt = app.add_option("-s,--target-edge-length", s,
                                "Target edge length s, model units: one integer step of (u,v) (default: the s "
                                "lq-normals recorded; a sizing field in the input overrides it per face)");
-  app.add_option("--stiffening", stiffening,
+  app.add_option("--stiffening", options.stiffening_iterations,
                  "Iterations of Bommes 2009's stiffening (re-weighting distorted faces) against fold-overs the "
-                 "filtering did not ask for (default 0, as in the paper)");
+                 "filtering did not ask for (the paper uses none)")
+      ->capture_default_str();
   app.add_option("--feature-edges", features,
                  "File of feature edges, one '<vertex> <vertex>' pair (0-based) a line, put on integer iso-lines");
-  app.add_flag("--no-boundary-alignment", no_boundary, "Do not put boundary edges on integer iso-lines");
-  app.add_flag("--no-repair", no_repair,
+  cli::add_clearing_flag(app, "--no-boundary-alignment", options.align_boundary, "Do not put boundary edges on integer iso-lines");
+  cli::add_clearing_flag(app, "--no-repair", options.repair,
                "Skip the injectivity repair after rounding (untangling of the faces not in their target "
                "orientation, with the integers fixed): write the rounded map as it is");
-  app.add_option("--round-per-step", per_step, "Integer variables rounded per greedy step (default 1)");
-  app.add_flag("--separate-cones", separate_cones,
+  app.add_option("--round-per-step", options.solver.variables_per_step, "Integer variables rounded per greedy step")
+      ->capture_default_str();
+  app.add_flag("--separate-cones", options.separate_cones,
                "Keep nearby singular vertices off one integer point while rounding (each such pair's "
                "last integers rounded jointly to the cheapest point apart; experimental: it avoids "
                "most collisions, but the repair does not always recover the folds it adds)");
@@ -50,24 +54,18 @@ int main(int argc, char** argv) {
   return cli::run_tool(app, argc, argv, ctx, [&] {
     formats::check_writable(output);
     if (s_opt->count() && !(s > 0 && std::isfinite(s))) throw InputError("--target-edge-length must be positive");
-    if (stiffening < 0) throw InputError("--stiffening must be non-negative");
-    if (per_step < 1) throw InputError("--round-per-step must be at least 1");
+    if (options.stiffening_iterations < 0) throw InputError("--stiffening must be non-negative");
+    if (options.solver.variables_per_step < 1) throw InputError("--round-per-step must be at least 1");
 
     ctx.current_file = input;
     const formats::FieldStage in = formats::read_field_stage(input, ctx.warning_sink());
     const TriMesh& mesh = in.mesh;
     const CrossField& field = in.field;
     const nlohmann::json up = in.source.parameters();
-    ParamOptions options;
     options.edge_length = s_opt->count() ? s : up.value("target_edge_length", 0.0);
     options.sizing = in.sizing;
     if (!(options.edge_length > 0) && options.sizing.size() == 0)
       throw InputError("no target edge length: the sidecar records none; give --target-edge-length");
-    options.stiffening_iterations = stiffening;
-    options.align_boundary = !no_boundary;
-    options.repair = !no_repair;
-    options.solver.variables_per_step = per_step;
-    options.separate_cones = separate_cones;
     // The feature edges the field aligned to go on integer iso-lines (paper §5, MIQ constraints).
     for (size_t e = 0; e < field.feature_edge.size(); ++e)
       if (field.feature_edge[e]) {
@@ -109,8 +107,10 @@ int main(int argc, char** argv) {
 
     nlohmann::json params = up;
     params["target_edge_length"] = options.edge_length;
-    params["param"] = {{"target_edge_length", options.edge_length}, {"stiffening", stiffening},
-                       {"feature_edges_file", features}, {"feature_edges", options.feature_edges.size()}, {"boundary_alignment", !no_boundary}, {"round_per_step", per_step}, {"repair", !no_repair}, {"separate_cones", separate_cones},
+    params["param"] = {{"target_edge_length", options.edge_length}, {"stiffening", options.stiffening_iterations},
+                       {"feature_edges_file", features}, {"feature_edges", options.feature_edges.size()}, {"boundary_alignment", options.align_boundary},
+                       {"round_per_step", options.solver.variables_per_step}, {"repair", options.repair},
+                       {"separate_cones", options.separate_cones},
                        {"sizing", options.sizing.size() > 0}};
     nlohmann::json side = formats::new_sidecar(formats::kParamSchema.text(), ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);
