@@ -16,11 +16,11 @@ function(lq_module name)
 endfunction()
 
 # DEPS are exactly the modules (and external libraries) a module's sources and headers include,
-# so that the build graph is the include graph (tests/build/include_graph_test.py checks it).
+# so that the build graph is the include graph (tests/layout/include_graph_test.py checks it).
 lq_module(util    DEPS Eigen3::Eigen Threads::Threads)
 lq_module(mesh    DEPS lq_util OpenMeshCore)
 lq_module(solver  DEPS lq_util lq_cholmod)
-lq_module(normals DEPS lq_util lq_mesh)
+lq_module(normals DEPS lq_util lq_mesh lq_cholmod)
 lq_module(field   DEPS lq_util lq_mesh lq_normals lq_solver)
 lq_module(param   DEPS lq_util lq_mesh lq_field lq_solver)
 lq_module(extract DEPS lq_util lq_mesh)

@@ -63,6 +63,14 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
 
+# The build graph is the include graph (tests/layout/include_graph_test.py): every module declares
+# exactly the modules and libraries it includes.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layout/include_graph_test.py
+                                      ${CMAKE_SOURCE_DIR})
+  set_tests_properties(include_graph PROPERTIES LABELS unit)
+endif()
+
 # Batches (tests/batch/*_test.py, real executables): the HTML report in headless Chromium, the
 # Snakemake workflow run locally, and the workflow through a one-node SLURM cluster started for
 # the test (label cluster; it fails, with the reason, where the daemons cannot start).
