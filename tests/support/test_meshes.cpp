@@ -1,4 +1,5 @@
 #include "test_meshes.h"
+#include "cube_sides.h"
 
 #include <array>
 #include <cmath>
@@ -150,9 +151,25 @@ void write_obj(const TriangleSoup& soup, const std::string& path) {
   for (const auto& t : soup.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
 }
 
-TriMesh make_cube(int n, double size) {
+const std::array<std::array<Eigen::Vector3d, 3>, 6>& cube_sides() {
+  static const std::array<std::array<Eigen::Vector3d, 3>, 6> sides = {{
+      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0)},  // z=0, -z
+      {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)},  // z=1, +z
+      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1)},  // y=0, -y
+      {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0)},  // y=1, +y
+      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0)},  // x=0, -x
+      {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)},  // x=1, +x
+  }};
+  return sides;
+}
+
+namespace {
+
+// The grid of each cube side, n by n squares, with the vertices the sides share merged.
+// square(a, b, c, d) receives each square's corners, counter-clockwise seen from outside.
+template <class Square>
+std::vector<Eigen::Vector3d> cube_grid(int n, double size, Square square) {
   std::vector<Eigen::Vector3d> pts;
-  std::vector<std::array<int, 3>> tris;
   std::map<std::array<long, 3>, int> index;
   auto vertex = [&](const Eigen::Vector3d& p) {
     std::array<long, 3> key = {std::lround(p.x() * n), std::lround(p.y() * n), std::lround(p.z() * n)};
@@ -161,24 +178,35 @@ TriMesh make_cube(int n, double size) {
     pts.push_back(p * size);
     return index[key] = int(pts.size()) - 1;
   };
-  // Each side: origin o, in-plane axes a, b with a x b pointing outward.
-  const std::array<std::array<Eigen::Vector3d, 3>, 6> sides = {{
-      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0)},  // z=0, -z
-      {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)},  // z=1, +z
-      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1)},  // y=0, -y
-      {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0)},  // y=1, +y
-      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0)},  // x=0, -x
-      {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)},  // x=1, +x
-  }};
-  for (const auto& s : sides) {
+  for (const auto& s : cube_sides()) {
     auto p = [&](int i, int j) { return vertex(s[0] + s[1] * double(i) / n + s[2] * double(j) / n); };
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
-        tris.push_back({p(i, j), p(i + 1, j), p(i + 1, j + 1)});
-        tris.push_back({p(i, j), p(i + 1, j + 1), p(i, j + 1)});
+        const int a = p(i, j), b = p(i + 1, j), c = p(i + 1, j + 1), d = p(i, j + 1);  // numbered in this order
+        square(a, b, c, d);
       }
   }
+  return pts;
+}
+
+}  // namespace
+
+TriMesh make_cube(int n, double size) {
+  std::vector<std::array<int, 3>> tris;
+  const std::vector<Eigen::Vector3d> pts = cube_grid(n, size, [&](int a, int b, int c, int d) {
+    tris.push_back({a, b, c});
+    tris.push_back({a, c, d});
+  });
   return from_lists(pts, tris);
+}
+
+QuadMesh make_quad_cube(int n) {
+  QuadMesh q;
+  const std::vector<Eigen::Vector3d> pts =
+      cube_grid(n, 1.0, [&](int a, int b, int c, int d) { q.faces.push_back({a, b, c, d}); });
+  q.vertices.resize(Eigen::Index(pts.size()), 3);
+  for (size_t v = 0; v < pts.size(); ++v) q.vertices.row(Eigen::Index(v)) = pts[v].transpose();
+  return q;
 }
 
 TriMesh make_cylinder(double radius, double height, int nu, int nv) {

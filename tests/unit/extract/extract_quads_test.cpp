@@ -16,6 +16,7 @@
 #include "lq/extract/extraction_warnings.h"
 #include "lq/mesh/mesh_from_soup.h"
 #include "lq/util/errors.h"
+#include "cube_sides.h"
 #include "test_meshes.h"
 
 namespace lq {
@@ -504,14 +505,7 @@ INSTANTIATE_TEST_SUITE_P(Tori, TorusExtract,
 TEST(ExtractQuads, CubeWithRotationSeamsHasEightValenceThreeCorners) {
   for (int k : {1, 2, 3}) {
     const TriMesh mesh = test::make_cube(4, 1.0);
-    const std::array<std::array<Eigen::Vector3d, 3>, 6> sides = {{
-        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0)},
-        {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)},
-        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1)},
-        {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0)},
-        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0)},
-        {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)},
-    }};
+    const auto& sides = test::cube_sides();
     auto side_of = [&](int face) {
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
       for (auto v : mesh.fv_range(FaceHandle(face))) c += to_eigen(mesh.point(v)) / 3.0;

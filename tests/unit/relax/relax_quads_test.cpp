@@ -9,6 +9,7 @@
 #include "lq/relax/feature_curves.h"
 #include "lq/relax/relax_quads.h"
 #include "lq/util/errors.h"
+#include "cube_sides.h"
 #include "test_meshes.h"
 
 namespace lq::relax {
@@ -25,36 +26,6 @@ QuadMesh quad_grid(int n, double h) {
       const int a = j * (n + 1) + i;
       q.faces.push_back({a, a + 1, a + n + 2, a + n + 1});
     }
-  return q;
-}
-
-// The quads of make_cube(n): each side an n by n grid, outward; shared vertices merged.
-QuadMesh quad_cube(int n) {
-  QuadMesh q;
-  std::vector<Eigen::Vector3d> pts;
-  std::map<std::array<long, 3>, int> index;
-  auto vertex = [&](const Eigen::Vector3d& p) {
-    const std::array<long, 3> key = {std::lround(p.x() * n), std::lround(p.y() * n), std::lround(p.z() * n)};
-    const auto it = index.find(key);
-    if (it != index.end()) return it->second;
-    pts.push_back(p);
-    return index[key] = int(pts.size()) - 1;
-  };
-  const std::array<std::array<Eigen::Vector3d, 3>, 6> sides = {{
-      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0)},
-      {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)},
-      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1)},
-      {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0)},
-      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0)},
-      {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)},
-  }};
-  for (const auto& s : sides) {
-    auto p = [&](int i, int j) { return vertex(s[0] + s[1] * double(i) / n + s[2] * double(j) / n); };
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) q.faces.push_back({p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1)});
-  }
-  q.vertices.resize(Eigen::Index(pts.size()), 3);
-  for (size_t v = 0; v < pts.size(); ++v) q.vertices.row(Eigen::Index(v)) = pts[v].transpose();
   return q;
 }
 
@@ -160,7 +131,7 @@ TEST(RelaxQuads, InvertedQuadPlantedInAValidGridIsUntangled) {
 
 TEST(RelaxQuads, SphereQuadsStayOnTheSphereWithinTheBound) {
   const double R = 1.0;
-  QuadMesh q = quad_cube(6);
+  QuadMesh q = test::make_quad_cube(6);
   for (Eigen::Index v = 0; v < q.vertices.rows(); ++v) {
     const Eigen::Vector3d p = q.vertices.row(v).transpose() - Eigen::Vector3d::Constant(0.5);
     q.vertices.row(v) = (R * p.normalized()).transpose();
@@ -193,7 +164,7 @@ TEST(RelaxQuads, SphereQuadsStayOnTheSphereWithinTheBound) {
 
 TEST(RelaxQuads, FeatureVerticesOfACubeStayOnTheirEdgesAndCornersStayPut) {
   const int n = 5;
-  const QuadMesh regular = quad_cube(n);
+  const QuadMesh regular = test::make_quad_cube(n);
   QuadMesh q = regular;
   const TriMesh cube = test::make_cube(4);
   // Jitter every vertex along the cube's surface: inside a side in both directions, on an edge
