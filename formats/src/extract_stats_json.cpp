@@ -18,6 +18,7 @@ nlohmann::json extract_stats_json(const ExtractStats& s) {
           {"ambiguous_transitions", s.ambiguous_transitions},
           {"inconsistent_vertices", s.inconsistent_vertices},
           {"singular_vertices", s.singular_vertices},
+          {"branch_vertices", s.branch_vertices},
           {"traced_half_edges", s.traced_half_edges},
           {"dead_end_traces", s.dead_end_traces},
           {"lost_grid_points", s.lost_grid_points},
@@ -49,6 +50,7 @@ nlohmann::json extract_stats_json(const ExtractStats& s) {
           {"dropped_faces", dropped},
           {"dissolved_valence_two", s.dissolved_valence_two},
           {"valence_two_vertices", s.valence_two_vertices},
+          {"even_faces_split", s.even_faces_split},
           {"valence_six_plus_vertices", s.valence_six_plus_vertices},
           {"faces_by_size", sizes},
           {"seconds", s.time_s}};

@@ -15,6 +15,7 @@
 #include "extractor.h"
 #include "lq/extract/dissolve_valence_two.h"
 #include "lq/extract/keep_manifold.h"
+#include "lq/extract/split_even_faces.h"
 
 namespace lq {
 namespace extract_detail {
@@ -34,6 +35,7 @@ QuadMesh Extractor::run() {
   QuadMesh out = build_mesh();
   keep_manifold_and_count(out);
   if (options_.dissolve_valence_two) st_.dissolved_valence_two = dissolve_valence_two(out);
+  if (options_.split_even_faces) st_.even_faces_split = split_even_faces(out, options_.max_split_face_size);
   count_valences(out);
   report(progress_, 1.0, "extract: done");
   return out;

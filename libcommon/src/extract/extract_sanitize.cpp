@@ -184,6 +184,23 @@ void Extractor::sanitize() {
     if (fr.sgn < 0) ++st_.flipped_faces;
     if (fr.sgn == 0) ++st_.degenerate_faces;
   }
+  count_branch_vertices();
+}
+
+void Extractor::count_branch_vertices() {
+  for (int v = 0; v < int(mesh_.n_vertices()); ++v) {
+    if (vertex_corner_face_[v] < 0 || vertex_singular_[v]) continue;
+    double angle = 0;
+    bool interior = true;
+    walk_fan(vertex_corner_face_[v], vertex_corner_k_[v], [&](int f, int k, const Tr&) {
+      const FaceRec& fr = faces_[f];
+      const P2 a = fr.uv[(k + 1) % 3] - fr.uv[k], b = fr.uv[(k + 2) % 3] - fr.uv[k];
+      angle += std::atan2(to_d(a.x) * to_d(b.y) - to_d(a.y) * to_d(b.x), to_d(a.x) * to_d(b.x) + to_d(a.y) * to_d(b.y));
+      if (fr.opp[(k + 2) % 3] < 0) interior = false;
+    });
+    // Without holonomy the sum is a whole number of turns; halfway between one and two decides.
+    if (interior && angle > 3 * M_PI) ++st_.branch_vertices;
+  }
 }
 
 }  // namespace lq::extract_detail

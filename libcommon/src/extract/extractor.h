@@ -92,6 +92,8 @@ class Extractor {
   // Snap all corner (u,v) to fixed point and make both sides of each edge agree exactly by
   // propagating one value per vertex through the transitions (QEx's sanitization, simplified).
   void sanitize();
+  // stats.branch_vertices: regular interior vertices whose (u,v) 1-ring winds around them twice.
+  void count_branch_vertices();
 
   void count_valences(const QuadMesh& q);
   void keep_manifold_and_count(QuadMesh& q);

@@ -31,7 +31,10 @@
 //! 6. keep the mesh an oriented manifold (keep_manifold.h): spikes around cones whose fan the map
 //!    folded are taken out, face/reverse pairs cancelled, faces that are not disks or sit on a
 //!    non-manifold edge or vertex dropped (a hole, with its position kept); then dissolve interior
-//!    valence-2 vertices (dissolve_valence_two.h).
+//!    valence-2 vertices (dissolve_valence_two.h);
+//! 7. split the even faces that a branch point of the map leaves (a vertex whose (u,v) 1-ring
+//!    winds around it twice, though no triangle is flipped) into quads by chords
+//!    (split_even_faces.h).
 
 #include <map>
 #include <vector>
@@ -72,6 +75,10 @@ struct ExtractOptions {
   int max_face_size = 255;
   //! Dissolve interior valence-2 vertices (step 6).
   bool dissolve_valence_two = true;
+  //! Split faces of 6 to max_split_face_size corners (an even number) into quads (step 7).
+  bool split_even_faces = true;
+  //! Largest face split in step 7 (a face of 4w corners surrounds a point the map winds w times).
+  int max_split_face_size = 12;
 };
 
 //! \brief What extract_quads() found; every count is exact (no sampling).
@@ -85,6 +92,9 @@ struct ExtractStats {
   int ambiguous_transitions = 0;    //!< edges degenerate in (u,v) whose rotation had to be guessed
   int inconsistent_vertices = 0;    //!< vertices whose transitions around them do not close up
   int singular_vertices = 0;        //!< vertices whose transitions compose to a rotation (cones)
+  //! Interior vertices without holonomy whose (u,v) corner angles sum to 720 degrees or more: the
+  //! map winds their 1-ring around them twice (a branch point), without any flipped triangle.
+  int branch_vertices = 0;
   int traced_half_edges = 0;        //!< traces started (one per outgoing grid direction)
   int dead_end_traces = 0;          //!< traces that ran into the mesh boundary or got lost
   int lost_grid_points = 0;         //!< traces ending on a point that step 2 did not find (bug guard)
@@ -119,6 +129,7 @@ struct ExtractStats {
   std::vector<Eigen::Vector3d> dropped_face_positions;
   int dissolved_valence_two = 0;     //!< interior valence-2 vertices dissolved (step 6)
   int valence_two_vertices = 0;      //!< interior valence-2 vertices left in the output
+  int even_faces_split = 0;          //!< even non-quad faces split into quads by chords (step 7)
   int valence_six_plus_vertices = 0; //!< interior vertices of valence 6 or more in the output
   std::map<int, int> faces_by_size;  //!< number of output faces per vertex count
   double time_s = 0.0;              //!< wall time of the extraction
