@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
       ->required();
   app.add_flag("--quads-only", quads_only, "Fail (exit 1, no output) if any face of the result is not a quad");
   app.add_flag("--no-merge-fold-copies", no_merge,
-               "Keep grid points that folds duplicated instead of unifying them (debugging)");
+               "Keep grid points that folds duplicated instead of unifying them, and the even faces around "
+               "branch points of the map unsplit (the raw traces, for debugging)");
   app.add_option("--grid-unit", grid_unit,
                  "Model length of one grid unit (default: the param sidecar's target_edge_length; for an OBJ "
                  "input estimated from the map)")
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
     ctx.current_file = input;
     const LoadedParametrization in = load_parametrization(input, grid_unit, ctx.warning_sink());
     options.merge_fold_copies = !no_merge;
+    options.split_even_faces = !no_merge;
     options.grid_unit = in.s;
     ExtractStats stats;
     const QuadMesh quads = extract_quads(in.mesh, in.param, options, ctx.progress(), &stats);

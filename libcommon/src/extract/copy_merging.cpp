@@ -68,6 +68,12 @@ bool CopyMerger::join_exact(int p, int q, int r_qp) {
   return true;
 }
 
+bool CopyMerger::join_copies(int p, int q, int r_qp) {
+  if (!unite(p, q, r_qp, 0, true)) return false;
+  ++report_.close_joins;
+  return true;
+}
+
 void CopyMerger::fold_same_label_edges() {
   const int n = int(gps_.size());
   // Undo point: fold joins are dropped as a whole when they run away.

@@ -34,6 +34,7 @@ struct CopyMergeLimits {
 //! What the copy merging did.
 struct CopyMergeReport {
   int exact_joins = 0;         //!< exact joins made
+  int close_joins = 0;         //!< join_copies joins made
   int fold_joins = 0;          //!< fold joins made (0 after a fall-back)
   int rejected_far = 0;        //!< fold joins refused: the ends are farther apart than max_distance
   int rejected_cone = 0;       //!< copy sets not folded from: a member is a cone
@@ -53,6 +54,9 @@ class CopyMerger {
   //! \brief Join the copies p and q given the rotation of the chart map q host -> p host.
   //! \return true if joined (false: already one set).
   bool join_exact(int p, int q, int r_qp);
+  //! \brief The same for copies that are only likely ones: refused (counted in rejected_far) when
+  //! p and q are farther apart than max_distance in 3-D.
+  bool join_copies(int p, int q, int r_qp);
   //! \brief Stallings-style folding, guarded as the file comment says; undone when it runs away.
   void fold_same_label_edges();
 

@@ -25,6 +25,23 @@ void Extractor::unite_collapsed_edges(CopyMerger& merger) {
     }
 }
 
+void Extractor::unite_shared_arrivals(CopyMerger& merger) {
+  std::vector<int> first(slots_.size(), -1);  // target slot -> first slot arriving there
+  for (int s = 0; s < int(slots_.size()); ++s) {
+    const Slot& sl = slots_[s];
+    if (sl.target < 0 || sl.target_slot < 0 || sl.zero) continue;
+    int& f = first[sl.target_slot];
+    if (f < 0) {
+      f = s;
+      continue;
+    }
+    const Slot& o = slots_[f];
+    if (o.gp == sl.gp) continue;
+    // Chart map: host(sl.gp) -> host(target) -> host(o.gp).
+    if (merger.join_copies(o.gp, sl.gp, mod4(o.rot_to_start - sl.rot_to_start))) ++st_.shared_arrival_joins;
+  }
+}
+
 int Extractor::chart_rotation(int v, int f) const {
   int r = 0;
   bool found = false;
@@ -83,6 +100,25 @@ void Extractor::build_merged_slots(int G, const std::vector<int>& mem, const std
   }
 }
 
+void Extractor::join_parallel_slots(std::vector<GSlot>& list, const std::vector<int>& group,
+                                    const std::vector<std::vector<int>>& members, std::vector<int>& slot_gindex) {
+  const int n = int(list.size());
+  auto target_group = [&](int i) { return group[slots_[list[i].slot].target]; };
+  for (int i = 0; i < n; ++i) {
+    if (list[i].removed || list[i].gap_after) continue;
+    int j = (i + 1) % n;
+    while (j != i && list[j].removed && list[j].slot < 0) j = (j + 1) % n;  // skip fold-internal ones
+    if (j == i || list[j].removed || target_group(i) != target_group(j)) continue;
+    if (members[target_group(i)].size() < 2) continue;
+    // The face between the two edges has collapsed: they are one edge of the unified point.
+    list[i].gap_after = list[j].gap_after;
+    slot_gindex[list[j].slot] = i;
+    list[j].removed = true;
+    list[j].slot = -1;
+    ++st_.parallel_edges_joined;
+  }
+}
+
 CopyMergeLimits Extractor::merge_limits() const {
   CopyMergeLimits lim;
   lim.max_distance = options_.max_copy_distance * st_.grid_unit;
@@ -100,6 +136,7 @@ void Extractor::merge_copies(CopyMerger& merger) {
   }
   if (!options_.merge_fold_copies) return;
   unite_collapsed_edges(merger);
+  unite_shared_arrivals(merger);
   merger.fold_same_label_edges();
   const CopyMergeReport& r = merger.report();
   st_.exact_copy_joins = r.exact_joins;
@@ -169,6 +206,7 @@ QuadMesh Extractor::build_mesh() {
       gsl[G] = all;
       for (int i = 0; i < int(all.size()); ++i)
         if (all[i].slot >= 0) slot_gindex[all[i].slot] = i;
+      join_parallel_slots(gsl[G], group, members, slot_gindex);
       continue;
     }
     merged[G] = 1;

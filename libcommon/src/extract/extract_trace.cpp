@@ -76,6 +76,49 @@ int Extractor::arrival_slot(int q, int f, int a, int where, int& hq) const {
         return s;
       }
   }
+  if (where >= 0 && where < 3) return arrival_slot_in_fan(q, f, a, where, hq);
+  return -1;
+}
+
+int Extractor::arrival_slot_in_fan(int q, int f, int a, int k, int& hq) const {
+  const GridPoint& g = gps_[q];
+  auto match = [&](int h, const Tr& t) {
+    for (int s = g.slot_begin; s < g.slot_end; ++s)
+      if (slots_[s].face == h && slots_[s].dir == mod4(a + t.r)) {
+        hq = mod4(slots_[s].hr + t.r);
+        return s;
+      }
+    return -1;
+  };
+  // Walk counter-clockwise and clockwise at once, one corner per step, so that the owner nearest
+  // to the arrival corner wins; t accumulates the chart map f -> current face.
+  int fc = f, kc = k, fw = f, kw = k;
+  Tr tc, tw;
+  bool ccw_open = true, cw_open = true;
+  for (int step = 0; step < int(faces_.size()) && (ccw_open || cw_open); ++step) {
+    if (ccw_open) {
+      const int ke = (kc + 2) % 3, h = faces_[fc].opp[ke];
+      if (h < 0) {
+        ccw_open = false;
+      } else {
+        tc = compose(faces_[fc].tr[ke], tc);
+        kc = faces_[fc].opp_k[ke], fc = h;
+        if (fc == f && kc == k) ccw_open = false;
+        else if (const int s = match(fc, tc); s >= 0) return s;
+      }
+    }
+    if (cw_open) {
+      const int h = faces_[fw].opp[kw];
+      if (h < 0) {
+        cw_open = false;
+      } else {
+        tw = compose(faces_[fw].tr[kw], tw);
+        kw = (faces_[fw].opp_k[kw] + 1) % 3, fw = h;
+        if (fw == f && kw == k) cw_open = false;
+        else if (const int s = match(fw, tw); s >= 0) return s;
+      }
+    }
+  }
   return -1;
 }
 

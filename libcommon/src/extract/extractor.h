@@ -156,6 +156,10 @@ class Extractor {
   // The slot of grid point q pointing in direction a of face f's chart; hq receives the rotation
   // of the chart map f -> host chart of q.
   int arrival_slot(int q, int f, int a, int where, int& hq) const;
+  // The same for a trace that arrives at vertex grid point q in corner k of f when neither f nor
+  // its two neighbours around the vertex own the reverse direction (degenerate or folded corners
+  // between): the nearest corner of the fan, either way round, whose slot points along it.
+  int arrival_slot_in_fan(int q, int f, int a, int k, int& hq) const;
 
   void trace(int si);
 
@@ -170,6 +174,11 @@ class Extractor {
   // each end keeps only the few directions its (degenerate) corners happen to own and the
   // quad loop around the point gets two dangling edges (a non-quad face).
   void unite_collapsed_edges(CopyMerger& merger);
+  // Two traces that end in the same slot of a grid point reached one ray of it from two grid
+  // points at the same (u,v): the map squashed the surface between them (zero-area triangles
+  // around two cones that the rounding put on one integer point, or a fold whose corners at the
+  // target have no angle). They are copies of one point, joined when they are close in 3-D.
+  void unite_shared_arrivals(CopyMerger& merger);
   // Rotation of the chart map from the host face of vertex v's grid point (the first face of its
   // fan) to face f of the fan.
   int chart_rotation(int v, int f) const;
@@ -189,6 +198,13 @@ class Extractor {
   // surface normal, one edge per neighbouring group.
   void build_merged_slots(int G, const std::vector<int>& mem, const std::vector<int>& group, const std::vector<int>& rep,
                           std::vector<GSlot>& out) const;
+
+  // Two neighbouring edges of a single grid point that end at one set of unified copies bound a
+  // face that the unification collapsed (fold copies a grid step apart were joined): they are one
+  // edge, so the later one is dropped (as a fold-internal one, which leaves no hole) and arrivals
+  // at it go to the first.
+  void join_parallel_slots(std::vector<GSlot>& list, const std::vector<int>& group,
+                           const std::vector<std::vector<int>>& members, std::vector<int>& slot_gindex);
 
   CopyMergeLimits merge_limits() const;
 

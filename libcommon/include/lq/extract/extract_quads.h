@@ -102,6 +102,8 @@ struct ExtractStats {
   int merged_grid_points = 0;       //!< grid point copies unified with another copy
   int folded_copies = 0;            //!< ... of them found by folding equal-direction edges (wide folds)
   int unmatched_half_edges = 0;     //!< traced edges whose reverse trace does not come back
+  //! neighbouring edges of a grid point that end at one set of unified copies, taken as one edge
+  int parallel_edges_joined = 0;
   int missing_face_cycles = 0;      //!< face cycles left open (near holes/unaligned boundaries)
   int boundary_loops = 0;           //!< open cycles that follow a grid-aligned boundary
   int degenerate_cycles = 0;        //!< closed cycles of fewer than 3 edges (dropped)
@@ -112,6 +114,8 @@ struct ExtractStats {
   double grid_unit = 0.0;            //!< model length of one grid unit used (given or estimated)
   bool grid_unit_estimated = false;  //!< grid_unit came from the map, not from options
   int exact_copy_joins = 0;          //!< copies joined by zero-length traces or collapsed edges
+  //! copies joined because traces from both ended in the same slot of one grid point
+  int shared_arrival_joins = 0;
   int rejected_far_joins = 0;        //!< Stallings joins refused: copies farther than max_copy_distance
   int rejected_cone_joins = 0;       //!< copy sets not folded from: a copy is a cone
   int rejected_unflipped_joins = 0;  //!< Stallings joins refused: no copy on a flipped sheet or fold
