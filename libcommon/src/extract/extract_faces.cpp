@@ -71,7 +71,6 @@ void Extractor::build_merged_slots(int G, const std::vector<int>& mem, const std
   if (nrm.norm() <= 0) nrm = Eigen::Vector3d::UnitZ();
   nrm.normalize();
   Eigen::Vector3d t1 = nrm.unitOrthogonal(), t2 = nrm.cross(t1);
-  const Eigen::Vector3d c = gps_[rep[G]].pos;
   std::vector<std::pair<int, int>> best;  // (target group, slot)
   for (int p : mem)
     for (int s = gps_[p].slot_begin; s < gps_[p].slot_end; ++s) {
@@ -82,6 +81,15 @@ void Extractor::build_merged_slots(int G, const std::vector<int>& mem, const std
       if (it == best.end()) best.emplace_back(tg, s);
       else if (faces_[sl.face].sgn == sense && faces_[slots_[it->second].face].sgn != sense) it->second = s;
     }
+  // Angles are taken around the centre of the neighbours: the copies may lie on different sheets
+  // of a fold, a copy off to one side would see its neighbours in the wrong order. At a boundary
+  // the neighbours lie on one side, so the angles are taken around the copy itself.
+  Eigen::Vector3d c = gps_[rep[G]].pos;
+  if (!boundary && best.size() >= 3) {
+    c.setZero();
+    for (const auto& tb : best) c += gps_[slots_[tb.second].target].pos;
+    c /= double(best.size());
+  }
   std::vector<std::pair<double, int>> order;
   for (const auto& [tg, s] : best) {
     const Eigen::Vector3d d = gps_[slots_[s].target].pos - c;
