@@ -11,6 +11,8 @@
 //   end at the same (u,v), so their ends are copies too. That reasoning holds only where the
 //   labels are reliable and the two ends are on one fold: it is false inside the flipped fans
 //   around cones, and a join made there feeds further wrong joins across the surface.
+// A third kind, close joins (join_copies), unites two grid points whose traces end in one slot of
+// a third point; it is guarded by max_distance only.
 // Exact joins are copies by construction (a path on the surface maps to one (u,v) point), however
 // far apart the fold put them. Fold joins are guarded: the two ends may be no farther apart than
 // max_distance in 3-D (a true copy lies within the fold, inside one grid cell); a member must lie on a flipped sheet or on the fold line, the source set

@@ -81,11 +81,13 @@ void Extractor::build_merged_slots(int G, const std::vector<int>& mem, const std
       if (it == best.end()) best.emplace_back(tg, s);
       else if (faces_[sl.face].sgn == sense && faces_[slots_[it->second].face].sgn != sense) it->second = s;
     }
-  // Angles are taken around the centre of the neighbours: the copies may lie on different sheets
-  // of a fold, a copy off to one side would see its neighbours in the wrong order. At a boundary
-  // the neighbours lie on one side, so the angles are taken around the copy itself.
+  // When the copies lie on different sheets of a fold, a copy off to one side sees its neighbours
+  // in the wrong order: the angles are taken around the centre of the neighbours then. At a
+  // boundary the neighbours lie on one side, so the angles are taken around the copy itself.
   Eigen::Vector3d c = gps_[rep[G]].pos;
-  if (!boundary && best.size() >= 3) {
+  bool mixed = false;
+  for (int p : mem) mixed |= gps_[p].sign != gps_[mem[0]].sign;
+  if (!boundary && mixed && best.size() >= 3) {
     c.setZero();
     for (const auto& tb : best) c += gps_[slots_[tb.second].target].pos;
     c /= double(best.size());

@@ -22,8 +22,11 @@
 //!    only true copies: never two points farther apart in 3-D than max_copy_distance grid units,
 //!    only with a copy on a flipped sheet, away from cones, in short chains; when they still run
 //!    away (round cap, or more than max_fold_share of the grid points) they are undone and
-//!    stats.fold_merging_fell_back says so. Then keep one
-//!    outgoing edge per neighbour ordered by angle around the surface normal, and build faces by
+//!    stats.fold_merging_fell_back says so. Two grid points whose traces end in the same slot of a
+//!    third one are copies as well (the map squashed the surface between them, e.g. around two
+//!    cones on one integer point), joined when at most max_copy_distance apart. Then keep one
+//!    outgoing edge per neighbour ordered by angle around the surface normal (around the centre of
+//!    the neighbours; two neighbouring edges of a grid point to one set of copies are one edge), and build faces by
 //!    turning at each grid point to the next edge clockwise of the arriving one (a face cycle that
 //!    crosses a boundary or a dead-end direction, or has more than max_face_size vertices, is not
 //!    emitted, it is counted and its position kept);
