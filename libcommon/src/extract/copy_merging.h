@@ -11,6 +11,8 @@
 //   end at the same (u,v), so their ends are copies too. That reasoning holds only where the
 //   labels are reliable and the two ends are on one fold: it is false inside the flipped fans
 //   around cones, and a join made there feeds further wrong joins across the surface.
+// A third kind, close joins (join_copies), unites two grid points whose traces end in one slot of
+// a third point; it is guarded by max_distance only.
 // Exact joins are copies by construction (a path on the surface maps to one (u,v) point), however
 // far apart the fold put them. Fold joins are guarded: the two ends may be no farther apart than
 // max_distance in 3-D (a true copy lies within the fold, inside one grid cell); a member must lie on a flipped sheet or on the fold line, the source set
@@ -34,6 +36,7 @@ struct CopyMergeLimits {
 //! What the copy merging did.
 struct CopyMergeReport {
   int exact_joins = 0;         //!< exact joins made
+  int close_joins = 0;         //!< join_copies joins made
   int fold_joins = 0;          //!< fold joins made (0 after a fall-back)
   int rejected_far = 0;        //!< fold joins refused: the ends are farther apart than max_distance
   int rejected_cone = 0;       //!< copy sets not folded from: a member is a cone
@@ -53,6 +56,9 @@ class CopyMerger {
   //! \brief Join the copies p and q given the rotation of the chart map q host -> p host.
   //! \return true if joined (false: already one set).
   bool join_exact(int p, int q, int r_qp);
+  //! \brief The same for copies that are only likely ones: refused (counted in rejected_far) when
+  //! p and q are farther apart than max_distance in 3-D.
+  bool join_copies(int p, int q, int r_qp);
   //! \brief Stallings-style folding, guarded as the file comment says; undone when it runs away.
   void fold_same_label_edges();
 

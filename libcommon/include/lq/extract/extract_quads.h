@@ -22,8 +22,11 @@
 //!    only true copies: never two points farther apart in 3-D than max_copy_distance grid units,
 //!    only with a copy on a flipped sheet, away from cones, in short chains; when they still run
 //!    away (round cap, or more than max_fold_share of the grid points) they are undone and
-//!    stats.fold_merging_fell_back says so. Then keep one
-//!    outgoing edge per neighbour ordered by angle around the surface normal, and build faces by
+//!    stats.fold_merging_fell_back says so. Two grid points whose traces end in the same slot of a
+//!    third one are copies as well (the map squashed the surface between them, e.g. around two
+//!    cones on one integer point), joined when at most max_copy_distance apart. Then keep one
+//!    outgoing edge per neighbour ordered by angle around the surface normal (around the centre of
+//!    the neighbours; two neighbouring edges of a grid point to one set of copies are one edge), and build faces by
 //!    turning at each grid point to the next edge clockwise of the arriving one (a face cycle that
 //!    crosses a boundary or a dead-end direction, or has more than max_face_size vertices, is not
 //!    emitted, it is counted and its position kept);
@@ -31,7 +34,10 @@
 //! 6. keep the mesh an oriented manifold (keep_manifold.h): spikes around cones whose fan the map
 //!    folded are taken out, face/reverse pairs cancelled, faces that are not disks or sit on a
 //!    non-manifold edge or vertex dropped (a hole, with its position kept); then dissolve interior
-//!    valence-2 vertices (dissolve_valence_two.h).
+//!    valence-2 vertices (dissolve_valence_two.h);
+//! 7. split the even faces that a branch point of the map leaves (a vertex whose (u,v) 1-ring
+//!    winds around it twice, though no triangle is flipped) into quads by chords
+//!    (split_even_faces.h).
 
 #include <map>
 #include <vector>
@@ -72,6 +78,10 @@ struct ExtractOptions {
   int max_face_size = 255;
   //! Dissolve interior valence-2 vertices (step 6).
   bool dissolve_valence_two = true;
+  //! Split faces of 6 to max_split_face_size corners (an even number) into quads (step 7).
+  bool split_even_faces = true;
+  //! Largest face split in step 7 (a face of 4w corners surrounds a point the map winds w times).
+  int max_split_face_size = 12;
 };
 
 //! \brief What extract_quads() found; every count is exact (no sampling).
@@ -85,6 +95,9 @@ struct ExtractStats {
   int ambiguous_transitions = 0;    //!< edges degenerate in (u,v) whose rotation had to be guessed
   int inconsistent_vertices = 0;    //!< vertices whose transitions around them do not close up
   int singular_vertices = 0;        //!< vertices whose transitions compose to a rotation (cones)
+  //! Interior vertices without holonomy whose (u,v) corner angles sum to 720 degrees or more: the
+  //! map winds their 1-ring around them twice (a branch point), without any flipped triangle.
+  int branch_vertices = 0;
   int traced_half_edges = 0;        //!< traces started (one per outgoing grid direction)
   int dead_end_traces = 0;          //!< traces that ran into the mesh boundary or got lost
   int lost_grid_points = 0;         //!< traces ending on a point that step 2 did not find (bug guard)
@@ -92,6 +105,8 @@ struct ExtractStats {
   int merged_grid_points = 0;       //!< grid point copies unified with another copy
   int folded_copies = 0;            //!< ... of them found by folding equal-direction edges (wide folds)
   int unmatched_half_edges = 0;     //!< traced edges whose reverse trace does not come back
+  //! neighbouring edges of a grid point that end at one set of unified copies, taken as one edge
+  int parallel_edges_joined = 0;
   int missing_face_cycles = 0;      //!< face cycles left open (near holes/unaligned boundaries)
   int boundary_loops = 0;           //!< open cycles that follow a grid-aligned boundary
   int degenerate_cycles = 0;        //!< closed cycles of fewer than 3 edges (dropped)
@@ -102,6 +117,8 @@ struct ExtractStats {
   double grid_unit = 0.0;            //!< model length of one grid unit used (given or estimated)
   bool grid_unit_estimated = false;  //!< grid_unit came from the map, not from options
   int exact_copy_joins = 0;          //!< copies joined by zero-length traces or collapsed edges
+  //! copies joined because traces from both ended in the same slot of one grid point
+  int shared_arrival_joins = 0;
   int rejected_far_joins = 0;        //!< Stallings joins refused: copies farther than max_copy_distance
   int rejected_cone_joins = 0;       //!< copy sets not folded from: a copy is a cone
   int rejected_unflipped_joins = 0;  //!< Stallings joins refused: no copy on a flipped sheet or fold
@@ -119,6 +136,7 @@ struct ExtractStats {
   std::vector<Eigen::Vector3d> dropped_face_positions;
   int dissolved_valence_two = 0;     //!< interior valence-2 vertices dissolved (step 6)
   int valence_two_vertices = 0;      //!< interior valence-2 vertices left in the output
+  int even_faces_split = 0;          //!< even non-quad faces split into quads by chords (step 7)
   int valence_six_plus_vertices = 0; //!< interior vertices of valence 6 or more in the output
   std::map<int, int> faces_by_size;  //!< number of output faces per vertex count
   double time_s = 0.0;              //!< wall time of the extraction
