@@ -60,6 +60,10 @@ int main(int argc, char** argv) {
   app.add_option("--min-curvature", a.min_curvature,
                  "... and the larger |k| times the bounding-box diagonal is at least this (flat areas stay free)")
       ->capture_default_str();
+  app.add_option("--curvature-yield", a.curvature_yield_deg,
+                 "With --alignment both: curvature constraints only where the principal direction is within this "
+                 "many degrees of the field the features alone give (45 = keep them all)")
+      ->capture_default_str()->check(cli::non_negative());
   app.add_option("--curvature-radius", a.curvature_radius,
                  "Shape operator neighbourhood radius, model units (default 2σ, the normal filter's ball; 0 = one ring)")->check(cli::non_negative());
   app.add_option("--boundary-sigma", options.boundary_sigma,
@@ -126,6 +130,7 @@ int main(int argc, char** argv) {
     params["field"] = {{"weights", weights}, {"alignment", alignment}, {"feature_angle_deg", a.feature_angle_deg},
                        {"feature_edges", features}, {"anisotropy", a.anisotropy_threshold},
                        {"min_curvature", a.min_curvature}, {"curvature_radius", a.curvature_radius},
+                       {"curvature_yield_deg", a.curvature_yield_deg},
                        {"boundary_alignment", !no_boundary}, {"solver", solver},
                        {"round_per_step", options.rounding.variables_per_step},
                        {"multiple_rounding", options.rounding.multiple_rounding_threshold}, {"sigma", sigma},

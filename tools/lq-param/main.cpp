@@ -105,6 +105,33 @@ int main(int argc, char** argv) {
       param = compute_parametrization(mesh, field, options, ctx.progress(), &stats);
     }
 
+    // A map that folds more than 1% of its faces around feature iso-lines is worth less than one
+    // with fewer features: drop the chains through the folds and solve again, keep the better map.
+    int feature_retries = 0;
+    for (int round = 0; round < 3 && stats.flipped_other > 0.01 * double(mesh.n_faces()); ++round) {
+      const std::vector<DroppedFeatureEdge> drop = feature_chains_at_folds(mesh, options.feature_edges, param.flipped);
+      if (drop.empty()) break;
+      ParamOptions trial = options;
+      for (const DroppedFeatureEdge& d : drop)
+        trial.feature_edges.erase(std::remove(trial.feature_edges.begin(), trial.feature_edges.end(),
+                                              std::make_pair(d.from, d.to)),
+                                  trial.feature_edges.end());
+      ParamStats trial_stats;
+      Parametrization trial_param;
+      try {
+        trial_param = compute_parametrization(mesh, field, trial, ctx.progress(), &trial_stats);
+      } catch (const SolverError&) {
+        break;
+      }
+      ++feature_retries;
+      if (trial_stats.flipped_other >= stats.flipped_other) break;
+      ctx.warn(std::to_string(drop.size()) + " feature edges dropped: their chains ran through " +
+               std::to_string(stats.flipped_other) + " folded faces (" + drop.front().reason + ")");
+      options = std::move(trial);
+      stats = std::move(trial_stats);
+      param = std::move(trial_param);
+    }
+
     const formats::StageFile file = formats::param_stage_file(mesh, field.normals, param, options.sizing);
 
     nlohmann::json params = up;
@@ -121,6 +148,7 @@ int main(int argc, char** argv) {
     side["stats"] = formats::param_stats_json(stats);
     side["stats"]["feature_edges_given"] = features_given;
     side["stats"]["feature_edges_kept"] = options.feature_edges.size();
+    side["stats"]["feature_fold_retries"] = feature_retries;
     // A broken result is said even with -q: the figures prove it, and exit 0 would hide it.
     for (const std::string& w : stats.warnings) std::cerr << ctx.tool() << ": warning: " << w << "\n";
     formats::write_stage(output, file, side, ascii, ctx.warnings());

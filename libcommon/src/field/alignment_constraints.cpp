@@ -7,11 +7,23 @@
 
 #include "lq/field/feature_edges.h"
 #include "lq/field/principal_curvature.h"
+#include "lq/field/smoothest_field.h"
 #include "lq/field/transport_angle.h"
 #include "lq/mesh/face_geometry.h"
 #include "lq/util/errors.h"
 
 namespace lq {
+namespace {
+
+// Angle from a to b modulo a quarter turn, in [-pi/4, pi/4).
+double cross_angle(double a, double b) {
+  const double q = M_PI / 2;
+  double d = std::fmod(b - a + M_PI / 4, q);
+  if (d < 0) d += q;
+  return d - M_PI / 4;
+}
+
+}  // namespace
 
 const char* to_string(FieldAlignment alignment) {
   switch (alignment) {
@@ -33,6 +45,8 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
                      std::to_string(options.anisotropy_threshold));
   if (!(options.min_curvature >= 0) || !std::isfinite(options.min_curvature))
     throw InputError("min curvature must be finite and >= 0");
+  if (!(options.curvature_yield_deg >= 0) || !std::isfinite(options.curvature_yield_deg))
+    throw InputError("curvature yield angle must be finite and >= 0");
   const int nf = static_cast<int>(mesh.n_faces());
   AlignmentConstraints out;
   out.constrained.assign(nf, 0);
@@ -85,6 +99,17 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
     // Near a feature the crosses follow the feature: a curvature direction there (the fillet of a
     // CAD edge, the corner where three features meet) would fight it within one grid cell.
     const Eigen::VectorXd to_feature = distance_to_edges(mesh, out.feature_edge, radius);
+    // Farther away, a principal direction that disagrees with the field the features (and
+    // boundaries) impose on their patch would twist the field between the two, and the
+    // features' integer iso-lines cannot follow the twist: the features decide there too.
+    Eigen::VectorXd edge_field;
+    const bool yield = out.feature_faces > 0 && options.curvature_yield_deg < 45;
+    if (yield) {
+      const Eigen::VectorXd kappa = transport_angles(mesh, normals, reference);
+      edge_field = smoothest_field(mesh, kappa, Eigen::VectorXd::Ones(mesh.n_edges()), face_areas(mesh),
+                                   out.constrained, out.theta, progress);
+    }
+    const double tolerance = options.curvature_yield_deg * M_PI / 180;
     for (int f = 0; f < nf; ++f) {
       if (out.constrained[f]) continue;
       bool near_feature = false;
@@ -92,9 +117,14 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
       if (near_feature) continue;
       if (pc.anisotropy[f] < options.anisotropy_threshold) continue;
       if (std::abs(pc.eigenvalues(f, 0)) * diag < options.min_curvature) continue;
+      const double theta = signed_angle(reference.row(f).transpose(), pc.direction.row(f).transpose(),
+                                        normals.row(f).transpose());
+      if (yield && std::abs(cross_angle(edge_field[f], theta)) > tolerance) {
+        ++out.curvature_yielded;
+        continue;
+      }
       out.constrained[f] = 1;
-      out.theta[f] = signed_angle(reference.row(f).transpose(), pc.direction.row(f).transpose(),
-                                  normals.row(f).transpose());
+      out.theta[f] = theta;
       ++out.curvature_faces;
     }
   }

@@ -96,6 +96,7 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
   st.boundary_faces = align.boundary_faces;
   st.feature_faces = align.feature_faces;
   st.curvature_faces = align.curvature_faces;
+  st.curvature_yielded = align.curvature_yielded;
   st.constrained_faces = align.boundary_faces + align.feature_faces + align.curvature_faces;
   for (char c : align.feature_edge) st.feature_edges += c ? 1 : 0;
   st.feature_spurs = align.spurs.spurs;

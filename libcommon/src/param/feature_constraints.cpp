@@ -11,6 +11,61 @@
 
 namespace lq {
 
+std::vector<DroppedFeatureEdge> feature_chains_at_folds(const TriMesh& mesh,
+                                                        const std::vector<std::pair<int, int>>& feature_edges,
+                                                        const std::vector<char>& folded) {
+  std::vector<char> is_feature(mesh.n_edges(), 0);
+  std::vector<std::pair<int, int>> pair_of(mesh.n_edges(), {-1, -1});
+  for (const auto& [a, b] : feature_edges) {
+    const int n = int(mesh.n_vertices());
+    HalfedgeHandle h;
+    if (a >= 0 && b >= 0 && a < n && b < n) h = mesh.find_halfedge(VertexHandle(a), VertexHandle(b));
+    if (!h.is_valid())
+      throw InputError("feature edge (" + std::to_string(a) + "," + std::to_string(b) + ") is not an edge of the mesh");
+    is_feature[mesh.edge_handle(h).idx()] = 1;
+    pair_of[mesh.edge_handle(h).idx()] = {a, b};
+  }
+  std::vector<char> at_fold(mesh.n_vertices(), 0);
+  for (auto f : mesh.faces())
+    if (folded[f.idx()])
+      for (auto v : mesh.fv_range(f)) at_fold[v.idx()] = 1;
+  auto degree = [&](VertexHandle v) {
+    int d = 0;
+    for (auto h : mesh.voh_range(v)) d += is_feature[mesh.edge_handle(h).idx()];
+    return d;
+  };
+  // Chains: maximal runs of feature edges through vertices where exactly two of them meet.
+  std::vector<char> seen(mesh.n_edges(), 0);
+  std::vector<DroppedFeatureEdge> out;
+  for (auto e : mesh.edges()) {
+    if (!is_feature[e.idx()] || seen[e.idx()]) continue;
+    std::vector<int> chain{e.idx()}, stack{e.idx()};
+    seen[e.idx()] = 1;
+    while (!stack.empty()) {
+      const EdgeHandle c(stack.back());
+      stack.pop_back();
+      for (int s = 0; s < 2; ++s) {
+        const VertexHandle v = mesh.to_vertex_handle(mesh.halfedge_handle(c, s));
+        if (degree(v) != 2) continue;
+        for (auto h : mesh.voh_range(v)) {
+          const int o = mesh.edge_handle(h).idx();
+          if (is_feature[o] && !seen[o]) { seen[o] = 1; chain.push_back(o); stack.push_back(o); }
+        }
+      }
+    }
+    bool touches = false;
+    for (int c : chain)
+      for (int s = 0; s < 2 && !touches; ++s)
+        touches = at_fold[mesh.to_vertex_handle(mesh.halfedge_handle(EdgeHandle(c), s)).idx()];
+    if (!touches) continue;
+    for (int c : chain)
+      out.push_back({pair_of[c].first, pair_of[c].second,
+                     "its feature chain (" + std::to_string(chain.size()) +
+                         " edges) runs through faces the rounded map folds"});
+  }
+  return out;
+}
+
 std::vector<DroppedFeatureEdge> conflicting_feature_edges(const TriMesh& mesh, const CrossField& field,
                                                           const std::vector<std::pair<int, int>>& feature_edges,
                                                           double min_cosine, bool align_boundary) {

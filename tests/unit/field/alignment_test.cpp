@@ -122,6 +122,39 @@ TEST(AlignmentConstraints, FeatureAndBoundaryCounts) {
   EXPECT_THROW(alignment_constraints(cube, N, D, o, 0.0), InputError);
 }
 
+// A cylinder of square cells: a feature line along the cells' diagonals (a 45 degree helix) makes
+// the field the features give turn 45 degrees from the principal directions everywhere, so with
+// --alignment both every curvature constraint yields to it; a feature line along the axis agrees
+// with them and yields none.
+TEST(AlignmentConstraints, CurvatureYieldsToFeaturesItFights) {
+  const int nu = 40, nv = 16;
+  const TriMesh mesh = test::make_cylinder(1.0, 2 * M_PI * nv / nu, nu, nv);
+  const Eigen::MatrixX3d N = face_normals(mesh);
+  const Eigen::MatrixX3d D = reference_directions(mesh, N);
+  AlignmentOptions o;
+  o.mode = FieldAlignment::both;
+  o.boundary = false;
+  for (int j = 0; j < nv; ++j) o.feature_edges.push_back({j * nu + j, (j + 1) * nu + j + 1});
+  const AlignmentConstraints helix = alignment_constraints(mesh, N, D, o, 0.0);
+  EXPECT_EQ(helix.feature_faces, 2 * nv);
+  EXPECT_EQ(helix.curvature_faces, 0);
+  EXPECT_GT(helix.curvature_yielded, mesh.n_faces() / 2);
+  // 45 degrees keeps every curvature constraint: the same faces are constrained.
+  o.curvature_yield_deg = 45;
+  const AlignmentConstraints kept = alignment_constraints(mesh, N, D, o, 0.0);
+  EXPECT_EQ(kept.curvature_yielded, 0);
+  EXPECT_EQ(kept.curvature_faces, helix.curvature_yielded);
+
+  o.curvature_yield_deg = 20;
+  o.feature_edges.clear();
+  for (int j = 0; j < nv; ++j) o.feature_edges.push_back({j * nu, (j + 1) * nu});
+  const AlignmentConstraints axis = alignment_constraints(mesh, N, D, o, 0.0);
+  EXPECT_EQ(axis.curvature_yielded, 0);
+  EXPECT_GT(axis.curvature_faces, mesh.n_faces() / 2);
+  o.curvature_yield_deg = -1;
+  EXPECT_THROW(alignment_constraints(mesh, N, D, o, 0.0), InputError);
+}
+
 TEST(AlignmentConstraints, UserEdgesReplaceDetection) {
   const TriMesh grid = test::make_grid(3, 3);
   const Eigen::MatrixX3d N = face_normals(grid);

@@ -45,6 +45,11 @@ struct AlignmentOptions {
   //! ... and its larger |eigenvalue| times the bounding-box diagonal is at least this (so flat
   //! regions, where the ratio is noise, stay free). Dimensionless.
   double min_curvature = 1.0;
+  //! With features (--alignment both): a face keeps its curvature constraint only if the principal
+  //! direction is within this many degrees (modulo a quarter turn) of the smoothest field that the
+  //! feature and boundary constraints alone give; elsewhere curvature yields to the features.
+  //! Degrees in [0, 45]; 45 or more keeps every curvature constraint.
+  double curvature_yield_deg = 20.0;
 };
 
 //! \brief The constraints: per face whether theta is fixed and to what.
@@ -55,6 +60,7 @@ struct AlignmentConstraints {
   int boundary_faces = 0;         //!< faces constrained by a boundary edge
   int feature_faces = 0;          //!< faces constrained by a feature edge
   int curvature_faces = 0;        //!< faces constrained by the curvature
+  int curvature_yielded = 0;      //!< anisotropic faces left free: their direction fights the features'
   FeatureSpurs spurs;             //!< feature branches dropped before use (feature_edges.h)
 };
 

@@ -83,6 +83,7 @@ struct FieldStats {
   double nearest_cone_median = 0;  //!< median of those distances, units of s
   int cones_below_spacing = 0;   //!< cones with another cone closer than the spacing (s when off)  //!< largest distance of an unrounded index from a quarter
   int constrained_faces = 0, boundary_faces = 0, feature_faces = 0, curvature_faces = 0;
+  int curvature_yielded = 0;  //!< anisotropic faces left free where they fight the features (alignment_constraints.h)
   int feature_edges = 0;        //!< feature edges used for alignment
   //! Dangling feature branches dropped at acute wedges, their edges, and the acute wedges left
   //! between branches that end at junctions (drop_feature_spurs, feature_edges.h).

@@ -28,6 +28,18 @@ struct DroppedFeatureEdge {
 //! 10 rounds; what is still left conflicting after that is reported too).
 //! \param[in] feature_edges vertex pairs naming mesh edges (InputError otherwise).
 //! \param[in] min_cosine, align_boundary as in ParamOptions.
+//! \brief The feature edges (vertex pairs) of every feature chain that touches a folded face:
+//! a chain is a maximal run of the given edges through vertices where exactly two of them meet
+//! (junctions, corners and ends stop it), and it touches a fold when one of its vertices is a
+//! corner of a face with folded[f]. Integer iso-lines that the rounding can only satisfy by folding
+//! whole patches are dropped chain by chain: a chain kept in part would leave its pieces free to
+//! take different integer values, a step the map folds around too.
+//! \param[in] folded #F, 1 where the map folds (lq/mesh/parametrization.h Parametrization::flipped).
+//! \throw InputError for a pair that names no mesh edge.
+std::vector<DroppedFeatureEdge> feature_chains_at_folds(const TriMesh& mesh,
+                                                        const std::vector<std::pair<int, int>>& feature_edges,
+                                                        const std::vector<char>& folded);
+
 std::vector<DroppedFeatureEdge> conflicting_feature_edges(const TriMesh& mesh, const CrossField& field,
                                                           const std::vector<std::pair<int, int>>& feature_edges,
                                                           double min_cosine, bool align_boundary);
