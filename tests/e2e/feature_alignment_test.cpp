@@ -1,0 +1,45 @@
+// --alignment both on a CAD part, end to end (issue 11): the mode a CAD user picks must give a map
+// that keeps the features and does not fold, with curvature alignment yielding to the features.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+#include <string>
+
+#include "e2e_support.h"
+#include "test_meshes.h"
+
+namespace {
+
+std::string tool(const std::string& name) { return lq::test::tool_path(name); }
+
+TEST(FeatureAlignment, FandiskWithFeaturesAndCurvatureKeepsFeaturesWithoutFolds) {
+  const std::string in = lq::test::shared_data("fandisk.off");
+  const std::string out = lq::test::temp_dir("feature-alignment") + "/fandisk";
+  std::ostringstream cmd;
+  cmd << tool("lq-normals") << " -q " << in << " -o " << out << ".normals.ply --relative-edge-length 0.02 && "
+      << tool("lq-field") << " -q " << out << ".normals.ply -o " << out << ".field.ply --alignment both && "
+      << tool("lq-param") << " -q " << out << ".field.ply -o " << out << ".param.ply && " << tool("lq-extract")
+      << " -q " << out << ".param.ply -o " << out << ".quads.obj";
+  const auto r = lq::test::run_command(cmd.str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  const nlohmann::json field = lq::test::read_json(out + ".field.json")["stats"];
+  EXPECT_GT(field["curvature_faces"].get<int>(), 0) << "curvature alignment still acts away from the features";
+  EXPECT_GT(field["curvature_faces_yielded"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(field["index_sum"].get<double>(), 2.0);
+
+  const nlohmann::json param = lq::test::read_json(out + ".param.json")["stats"];
+  const int faces = field["faces"].get<int>();
+  EXPECT_LT(param["flipped_other"].get<int>(), faces / 100) << "unintended fold-overs after the repair";
+  const int given = param["feature_edges_given"].get<int>();
+  EXPECT_GT(given, 0);
+  EXPECT_GE(100 * param["feature_edges_kept"].get<int>(), 99 * given) << "features lost";
+
+  const nlohmann::json quads = lq::test::read_json(out + ".quads.json")["stats"];
+  EXPECT_EQ(quads["genus_output"], 0);
+  EXPECT_EQ(quads["manifold"], true);
+  EXPECT_GE(quads["quad_fraction"].get<double>(), 0.99);
+}
+
+}  // namespace
