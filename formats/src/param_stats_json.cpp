@@ -15,7 +15,7 @@ nlohmann::json param_stats_json(const ParamStats& st) {
           {"stiffening_done", st.stiffening_done}, {"degenerate", st.degenerate},
           {"degenerate_faces", st.degenerate_faces}, {"pinned_variables", st.pinned_variables},
           {"nearby_cone_pairs", st.nearby_cone_pairs}, {"cones_on_one_point", st.cones_on_one_point},
-          {"cone_rejections", st.cone_rejections}, {"cones_kept_apart", st.cones_kept_apart},
+          {"cone_rejections", st.cone_rejections}, {"cones_kept_apart", st.cones_kept_apart}, {"fold_rejections", st.fold_rejections},
           {"warnings", st.warnings},
           {"seconds_setup", st.seconds_setup}, {"seconds_solve", st.seconds_solve},
           {"seconds", st.seconds},

@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   std::string input, output, features;
   double s = 0;
   int stiffening = 0, per_step = 1;
-  bool ascii = false, no_boundary = false, no_repair = false, separate_cones = false;
+  bool ascii = false, no_boundary = false, no_repair = false, separate_cones = false,
+       fold_aware = false;
   app.add_option("input", input, "Field stage file NAME.field.ply (from lq-field)")->required();
   app.add_option("-o,--output", output, "Output stage file, e.g. NAME.param.ply")->required();
   auto* s_opt = app.add_option("-s,--target-edge-length", s,
@@ -44,6 +45,9 @@ int main(int argc, char** argv) {
                "Keep nearby singular vertices off one integer point while rounding (each such pair's "
                "last integers rounded jointly to the cheapest point apart; experimental: it avoids "
                "most collisions, but the repair does not always recover the folds it adds)");
+  app.add_flag("--fold-aware-rounding", fold_aware,
+               "Judge each rounding by the unintended fold-overs a local re-solve around it shows, before "
+               "its energy");
   app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
   cli::add_common_flags(app, ctx);
 
@@ -68,6 +72,7 @@ int main(int argc, char** argv) {
     options.repair = !no_repair;
     options.solver.variables_per_step = per_step;
     options.separate_cones = separate_cones;
+    options.fold_aware_rounding = fold_aware;
     // The feature edges the field aligned to go on integer iso-lines (paper §5, MIQ constraints).
     for (size_t e = 0; e < field.feature_edge.size(); ++e)
       if (field.feature_edge[e]) {
@@ -110,7 +115,7 @@ int main(int argc, char** argv) {
     nlohmann::json params = up;
     params["target_edge_length"] = options.edge_length;
     params["param"] = {{"target_edge_length", options.edge_length}, {"stiffening", stiffening},
-                       {"feature_edges_file", features}, {"feature_edges", options.feature_edges.size()}, {"boundary_alignment", !no_boundary}, {"round_per_step", per_step}, {"repair", !no_repair}, {"separate_cones", separate_cones},
+                       {"feature_edges_file", features}, {"feature_edges", options.feature_edges.size()}, {"boundary_alignment", !no_boundary}, {"round_per_step", per_step}, {"repair", !no_repair}, {"separate_cones", separate_cones}, {"fold_aware_rounding", fold_aware},
                        {"sizing", options.sizing.size() > 0}};
     nlohmann::json side = formats::new_sidecar(formats::kParamSchema.text(), ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);

@@ -13,6 +13,7 @@
 #include "lq/param/cut_mesh.h"
 #include "lq/param/orientation_energy.h"
 #include "lq/param/projected_cross.h"
+#include "lq/param/rounding_folds.h"
 #include "lq/param/seamless_constraints.h"
 #include "lq/util/errors.h"
 
@@ -171,6 +172,8 @@ Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& f
     report(progress, f0, "param: solve");
     const OrientationEnergy E = orientation_energy(mesh, cut, cross, S, weight, sc.n_variables);
     mesh_degenerate = E.degenerate;
+    if (options.fold_aware_rounding && !options.solver.folds.active())
+      solver.folds = unintended_fold_check(cut, cross, E.degenerate, options.fold_rings);
     MixedIntegerProblem problem;
     // E = ‖Ax − b‖² = xᵀ(AᵀA)x − 2(Aᵀb)ᵀx + const = ½xᵀHx − gᵀx + const.
     problem.H = 2.0 * Eigen::SparseMatrix<double>(E.A.transpose() * E.A);
@@ -288,6 +291,7 @@ Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& f
   st.cones_on_one_point = cones_on_one_point(cone_pairs, res.x);
   st.cone_rejections = res.check_rejections;
   st.cones_kept_apart = res.apart_fixed;
+  st.fold_rejections = res.fold_rejections;
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   st.seconds_solve = seconds_solve;
   st.seconds_setup = st.seconds - seconds_solve;

@@ -90,7 +90,7 @@ void ApartRounding::round_others(const DenseView& view, const Eigen::VectorXd& y
       if (cost < best_cost) best_cost = cost, best = t;
     }
     const int p = others_[best];
-    view.fix(p, determined(view, p) ? std::round(yr[p]) : guard_.choose(remaining_[p], yr[p]));
+    view.fix(p, view.choose(p));
     others_.erase(others_.begin() + static_cast<long>(best));
   }
 }
@@ -122,6 +122,10 @@ int ApartRounding::choose_last(const DenseView& view, const Eigen::VectorXd& yr,
   double best_cost = std::numeric_limits<double>::infinity();
   bool apart = false;
   const int now = guard_.violations();
+  // The decided variables as the fold check sees them: (lu, lv), or the one of them that moves.
+  const int first = lu >= 0 ? lu : lv, second = lu >= 0 && lv >= 0 && span[1] > 0 ? lv : -1;
+  view.prepare_joint(first, second);
+  int best_folds = std::numeric_limits<int>::max();
   for (int pass = 0; pass < 2 && !apart; ++pass)  // pass 0 also spares the other pairs
     for (int da = -span[0]; da <= span[0]; ++da)
       for (int db = -span[1]; db <= span[1]; ++db) {
@@ -132,7 +136,9 @@ int ApartRounding::choose_last(const DenseView& view, const Eigen::VectorXd& yr,
           continue;
         const Eigen::Vector2d e = t - mean;
         const double cost = e.dot(W * e);
-        if (cost < best_cost) best_cost = cost, best = t, apart = true;
+        const int folds = view.joint_folds(lu >= 0 ? t[0] : t[1], lu >= 0 ? t[1] : 0.0);
+        if (folds < best_folds || (folds == best_folds && cost < best_cost))
+          best_folds = folds, best_cost = cost, best = t, apart = true;
       }
   if (lu >= 0) view.fix(lu, best[0]);
   if (lv >= 0) view.fix(lv, span[1] > 0 ? best[1] : std::round(yr[lv]));

@@ -9,7 +9,8 @@
 //! with a unit coefficient and the largest variance) is rounded as the greedy would, cheapest
 //! first; the last one or two are fixed jointly to the integers of least exact energy increase,
 //! ½ eᵀ V⁻¹ e over their 2 by 2 covariance V, among those that keep the points apart and put no
-//! other watched pair on one point (the latter condition dropped when nothing meets it). Only
+//! other watched pair on one point (the latter condition dropped when nothing meets it), the
+//! fewest folds of the local update first when there is a fold check (DenseView). Only
 //! whole-integer fixes are made: conditioning on a form's value instead would leave the
 //! remaining integers on fractional values the lattice cannot reach.
 
@@ -23,11 +24,17 @@
 namespace lq::detail {
 
 //! \brief What the rounding needs of the dense phase's Gaussian over its integers (positions
-//! 0..k−1): variances, covariances, and a fix that does all the solver's bookkeeping.
+//! 0..k−1): variances, covariances, a fix that does all the solver's bookkeeping, the solver's
+//! choice for one integer rounded alone, and the fold count of joint candidates (FoldCheck:
+//! prepare_joint(p, q) sets up the local update of positions p and q, q = −1 for none; then
+//! joint_folds(a, b) counts the folds with p at a and q at b; 0 without a fold check).
 struct DenseView {
   std::function<double(int p)> variance;
   std::function<double(int p, int q)> covariance;
   std::function<void(int p, double target)> fix;
+  std::function<double(int p)> choose;
+  std::function<void(int p, int q)> prepare_joint;
+  std::function<int(double a, double b)> joint_folds;
 };
 
 class ApartRounding {

@@ -6,10 +6,14 @@
 #include <deque>
 #include <queue>
 #include <string>
+#include <tuple>
+
+#include <Eigen/LU>
 
 #include "lq/solver/constraint_elimination.h"
 #include "lq/util/errors.h"
 #include "apart_rounding.h"
+#include "fold_guard.h"
 #include "pinned_system.h"
 #include "rounding_guard.h"
 
@@ -188,6 +192,42 @@ struct HeapEntry {
 
 using RoundingHeap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>>;
 
+// Once every variable of the prepared local update is fixed, its neighbourhood takes the local
+// solution of the chosen values: later updates start from it.
+void commit_local_update(detail::FoldGuard& folds, const detail::PinnedSystem& sys, Eigen::VectorXd& y) {
+  const std::vector<int>& vars = folds.prepared();
+  if (vars.empty()) return;
+  std::vector<double> values;
+  for (int j : vars) {
+    if (!sys.fixed(j)) return;
+    values.push_back(y[j]);
+  }
+  folds.commit(values, y);
+  folds.clear();
+}
+
+// A single rounding with the fold check prepared for variable j: among the floor, the ceiling
+// and the rounding check's choice, the fewest check violations, then the fewest folds, then the
+// least energy increase (v − y)² / (2 variance) win.
+double choose_with_folds(const detail::FoldGuard& folds, detail::RoundingGuard& guard, int j,
+                            double y, double variance, double guarded, int& rejections) {
+  const double lower = std::floor(y);
+  double best = guarded;
+  int best_violations = guard.violations_with(j, guarded), best_folds = folds.folds({guarded});
+  double best_cost = (guarded - y) * (guarded - y) / std::max(variance, 1e-300);
+  for (double candidate : {lower, lower + 1}) {
+    if (candidate == guarded) continue;
+    const int violations = guard.violations_with(j, candidate);
+    const int count = folds.folds({candidate});
+    const double cost = (candidate - y) * (candidate - y) / std::max(variance, 1e-300);
+    if (std::make_tuple(violations, count, cost) < std::make_tuple(best_violations, best_folds, best_cost)) {
+      best = candidate, best_violations = violations, best_folds = count, best_cost = cost;
+    }
+  }
+  if (best != guarded) ++rejections;
+  return best;
+}
+
 // Multiple rounding: after the step's greedy picks, every next variable in the greedy order whose
 // relaxed value lies within `threshold` of its nearest integer joins the step (the relaxed
 // solution decides it); the first one farther away ends the batch and stays queued.
@@ -259,6 +299,7 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
       ++res.integer_eliminated;
   }
 
+  detail::FoldGuard folds(options.folds, A, b, el.P, el.q, red_integer);
   detail::PinnedSystem sys(A, b, options.regularization, options.linear_solver);
   detail::RoundingGuard guard(options.check, el.P, el.q);
   // Free variables without any energy term are undetermined: pin them to 0.
@@ -410,12 +451,53 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
       sys.fix(remaining[p], target);
       --r;
       --left;
+      commit_local_update(folds, sys, y);
     };
     double scale = 0;
     for (int p = 0; p < k; ++p) scale = std::max(scale, dc.variance(p));
     detail::ApartRounding apart(guard, remaining, nr, scale);
-    const detail::DenseView view{[&](int p) { return dc.variance(p); },
-                                 [&](int p, int q) { return dc.covariance(p, q); }, fix_position};
+    // The fold check's local updates start from y: the open integers at their current means.
+    std::vector<int> position(folds.active() ? nr : 0, -1);
+    for (int t = 0; t < k && folds.active(); ++t) position[remaining[t]] = t;
+    auto prepare = [&](int p, int q) {
+      for (int t = 0; t < k; ++t)
+        if (!done[t]) y[remaining[t]] = yr[t];
+      // The other open integers follow the decided ones as the conditioning moves them:
+      // [Σ_rp Σ_rq] V⁻¹ with V the decided ones' covariance.
+      const int decided[2] = {p >= 0 ? p : q, p >= 0 ? q : -1};
+      Eigen::Matrix2d V = Eigen::Matrix2d::Identity();
+      V(0, 0) = dc.variance(decided[0]);
+      if (decided[1] >= 0) {
+        V(1, 1) = dc.variance(decided[1]);
+        V(0, 1) = V(1, 0) = dc.covariance(decided[0], decided[1]);
+      }
+      const Eigen::Matrix2d Vinv = V.inverse();
+      const detail::FoldGuard::Response response = [&](int j, std::array<double, 2>& slope) {
+        const int r = position[j];
+        if (r < 0 || done[r]) return false;
+        const Eigen::Vector2d c(dc.covariance(r, decided[0]), decided[1] >= 0 ? dc.covariance(r, decided[1]) : 0.0);
+        const Eigen::Vector2d w = Vinv * c;
+        slope = {w[0], decided[1] >= 0 ? w[1] : 0.0};
+        return std::isfinite(w[0]) && std::isfinite(w[1]);
+      };
+      folds.prepare({remaining[decided[0]], decided[1] >= 0 ? remaining[decided[1]] : -1}, y,
+                    sys.fixed_flags(), response);
+    };
+    detail::DenseView view{[&](int p) { return dc.variance(p); },
+                           [&](int p, int q) { return dc.covariance(p, q); }, fix_position, {},
+                           [&](int p, int q) {
+                             if (folds.active()) prepare(p, q);
+                           },
+                           [&](double a, double b) { return folds.folds({a, b}); }};
+    view.choose = [&](int p) {
+      const double nearest = std::round(yr[p]);
+      if (apart.determined(view, p)) return nearest;
+      const double guarded = guard.choose(remaining[p], yr[p]);
+      if (!folds.active()) return guarded;
+      prepare(p, -1);
+      return choose_with_folds(folds, guard, remaining[p], yr[p], dc.variance(p), guarded,
+                                  res.fold_rejections);
+    };
     while (r > 0) {
       res.apart_fixed += apart.separate(view, yr);
       if (r == 0) break;
@@ -436,8 +518,9 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
         const int p = order[t].second;
         // A variable the fixed ones determine has no other candidate: moving it would break
         // the relation the conditioning holds it to.
-        targets.emplace_back(p, apart.determined(view, p) ? std::round(yr[p]) : guard.choose(remaining[p], yr[p]));
+        targets.emplace_back(p, view.choose(p));
         guard.fix(remaining[p], targets.back().second);
+        if (want > 1) folds.clear();  // a step's local updates are not additive
       }
       for (const auto& [p, target] : targets) fix_position(p, target);
       ++res.rounding_steps;
@@ -457,6 +540,7 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
   }
   res.regularized = sys.ever_regularized();
   res.check_rejections = guard.rejections();
+  res.fold_checks = folds.checks();
   res.check_violations = guard.violations();
   res.seconds_rounding = seconds_since(t2);
   report(progress, 1.0, kPhase);

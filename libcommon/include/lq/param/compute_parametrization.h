@@ -49,6 +49,11 @@ struct ParamOptions {
   //! Off by default: without an inversion-aware update, the forced integer moves it makes fold
   //! more faces than the collisions they avoid. The collisions are counted either way.
   bool separate_cones = false;
+  //! Judge every rounding of the solver's dense phase by the unintended fold-overs a local update
+  //! shows around it, before its energy (rounding_folds.h, FoldCheck in mixed_integer_solver.h).
+  bool fold_aware_rounding = false;
+  //! Neighbourhood radius of that local update, in rings of the reduced system's graph.
+  int fold_rings = 3;
   //! Rounding strategy of the mixed-integer solver. The default differs from
   //! MixedIntegerOptions{} in one point: the CHOLMOD backend, whose supernodal factorization
   //! pays on the parametrization's larger, denser systems (timings in docs/RESULTS.md).
@@ -99,6 +104,7 @@ struct ParamStats {
   int cones_on_one_point = 0;    //!< ... of them on one integer point in the result
   int cone_rejections = 0;       //!< single roundings where that check chose another candidate
   int cones_kept_apart = 0;      //!< pairs whose last integers that check rounded jointly off one point
+  int fold_rejections = 0;       //!< roundings where the fold check chose another candidate
   //! What the figures above show to be broken (empty when fine), one sentence each.
   std::vector<std::string> warnings;
   double relaxed_energy = 0;     //!< E_orient of the relaxed optimum of the last solve (a lower

@@ -35,6 +35,8 @@
 //!    must not both round to 0 (RoundingCheck::apart) are rounded jointly in the dense phase.
 //!    Without a check, or when the check never prefers another candidate and no apart pair
 //!    comes near (0,0), the result is exactly the plain greedy one.
+//!    Folds (optional, MixedIntegerOptions::folds, dense phase only): every rounding also weighs
+//!    the fold-overs a local update shows for each candidate (see FoldCheck).
 //! 4. Back substitution x = P y + q; eliminated integer variables are integral by construction.
 //!
 //! Degenerate cases, by design:
@@ -57,6 +59,7 @@
 //! integers it handles and needs one factorization; the Gauss-Seidel phase is ~ a few hundred
 //! single-variable updates per rounded variable on the MIQ field system at local_tolerance 1e-3.
 
+#include <array>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -112,6 +115,25 @@ struct RoundingCheck {
   bool active() const { return !watched.empty() && bool(violations); }
 };
 
+//! \brief An optional validity test of the rounding against fold-overs of a 2D map held in x:
+//! triangles whose signed area, (u1 − u0)(v2 − v0) − (u2 − u0)(v1 − v0), must stay positive.
+//!
+//! In the dense phase each candidate of a rounding (the floor and the ceiling, the check's
+//! choice, or a pair's joint choices) is judged after a cheap local update: with the candidate
+//! fixed, the free variables within `rings` steps of the decided ones in the graph of the reduced
+//! system are re-solved (everything beyond held at its current value), and the listed triangles
+//! that touch them and end with an area of at most 1e-10 are counted. Candidates are ranked by
+//! RoundingCheck violations, then that count, then energy increase; the chosen candidate's local
+//! solution is kept as the new current value of its neighbourhood.
+struct FoldCheck {
+  //! Per triangle, the indices in x of u0, v0, u1, v1, u2, v2.
+  std::vector<std::array<int, 6>> positive;
+  //! Neighbourhood radius of the local update, in steps of the reduced system's graph.
+  int rings = 3;
+
+  bool active() const { return !positive.empty(); }
+};
+
 //! \brief How the rounding proceeds.
 struct MixedIntegerOptions {
   //! Integer variables fixed per rounding step (the cheapest ones first). 1 = classic MIQ.
@@ -152,6 +174,8 @@ struct MixedIntegerOptions {
   SparseCholesky::Backend linear_solver = SparseCholesky::Backend::Default;
   //! Optional validity test of each rounding choice (see RoundingCheck and the file comment).
   RoundingCheck check;
+  //! Optional fold test of each rounding choice in the dense phase (see FoldCheck).
+  FoldCheck folds;
 };
 
 //! \brief Solution and figures of the run.
@@ -176,6 +200,8 @@ struct MixedIntegerResult {
   int check_rejections = 0;        //!< roundings where the check made the other candidate win
   int check_violations = 0;        //!< violations the check counts in the final assignment
   int apart_fixed = 0;             //!< RoundingCheck::apart pairs rounded jointly off (0,0)
+  int fold_rejections = 0;         //!< roundings where FoldCheck made a non-nearest candidate win
+  int fold_checks = 0;             //!< local updates FoldCheck ran
   double seconds_elimination = 0;  //!< wall time of constraint elimination and reduction
   double seconds_relaxed = 0;      //!< wall time of the relaxed solve
   double seconds_rounding = 0;     //!< wall time of rounding and the final solve
