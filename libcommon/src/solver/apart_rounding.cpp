@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace lq::detail {
 namespace {
@@ -119,27 +120,33 @@ int ApartRounding::choose_last(const DenseView& view, const Eigen::VectorXd& yr,
   W << V(1, 1), -V(0, 1), -V(1, 0), V(0, 0);
   const Eigen::Vector2d nearest(std::round(mean[0]), std::round(mean[1]));
   Eigen::Vector2d best = nearest;
-  double best_cost = std::numeric_limits<double>::infinity();
-  bool apart = false;
   const int now = guard_.violations();
   // The decided variables as the fold check sees them: (lu, lv), or the one of them that moves.
   const int first = lu >= 0 ? lu : lv, second = lu >= 0 && lv >= 0 && span[1] > 0 ? lv : -1;
   view.prepare_joint(first, second);
-  int best_folds = std::numeric_limits<int>::max();
-  for (int pass = 0; pass < 2 && !apart; ++pass)  // pass 0 also spares the other pairs
+  // With a fold check, every candidate is weighed in one pass, fewest folds first: a collision
+  // costs the faces between two cones, a fold the repair cannot undo costs more. Without one,
+  // pass 0 keeps the points apart and spares the other pairs, pass 1 only keeps them apart.
+  std::tuple<int, int, int, double> best_key(std::numeric_limits<int>::max(), 0, 0, 0.0);
+  bool found = false;
+  const int passes = view.folds_first ? 1 : 2;
+  for (int pass = 0; pass < passes && !found; ++pass)
     for (int da = -span[0]; da <= span[0]; ++da)
       for (int db = -span[1]; db <= span[1]; ++db) {
         const Eigen::Vector2d t = nearest + Eigen::Vector2d(da, db);
-        if (on_one_point(base + M * t)) continue;
-        if (pass == 0 && ((lu >= 0 && guard_.violations_with(remaining_[lu], t[0]) > now) ||
-                          (lv >= 0 && span[1] > 0 && guard_.violations_with(remaining_[lv], t[1]) > now)))
-          continue;
+        const bool collides = on_one_point(base + M * t);
+        if (collides && !view.folds_first) continue;
+        const int others = (lu >= 0 ? guard_.violations_with(remaining_[lu], t[0]) - now : 0) +
+                           (lv >= 0 && span[1] > 0 ? guard_.violations_with(remaining_[lv], t[1]) - now : 0);
+        if (!view.folds_first && pass == 0 && others > 0) continue;
         const Eigen::Vector2d e = t - mean;
         const double cost = e.dot(W * e);
         const int folds = view.joint_folds(lu >= 0 ? t[0] : t[1], lu >= 0 ? t[1] : 0.0);
-        if (folds < best_folds || (folds == best_folds && cost < best_cost))
-          best_folds = folds, best_cost = cost, best = t, apart = true;
+        const std::tuple<int, int, int, double> key(folds, collides ? 1 : 0,
+                                                    view.folds_first ? std::max(others, 0) : 0, cost);
+        if (key < best_key) best_key = key, best = t, found = true;
       }
+  const bool apart = found && std::get<1>(best_key) == 0;
   if (lu >= 0) view.fix(lu, best[0]);
   if (lv >= 0) view.fix(lv, span[1] > 0 ? best[1] : std::round(yr[lv]));
   return apart ? 1 : 0;

@@ -35,6 +35,8 @@ struct DenseView {
   std::function<double(int p)> choose;
   std::function<void(int p, int q)> prepare_joint;
   std::function<int(double a, double b)> joint_folds;
+  //! Rank candidates by folds before keeping the points apart (true with a fold check).
+  bool folds_first = false;
 };
 
 class ApartRounding {

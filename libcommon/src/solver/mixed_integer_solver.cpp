@@ -207,7 +207,7 @@ void commit_local_update(detail::FoldGuard& folds, const detail::PinnedSystem& s
 }
 
 // A single rounding with the fold check prepared for variable j: among the floor, the ceiling
-// and the rounding check's choice, the fewest check violations, then the fewest folds, then the
+// and the rounding check's choice, the fewest folds, then the fewest check violations, then the
 // least energy increase (v − y)² / (2 variance) win.
 double choose_with_folds(const detail::FoldGuard& folds, detail::RoundingGuard& guard, int j,
                             double y, double variance, double guarded, int& rejections) {
@@ -220,7 +220,7 @@ double choose_with_folds(const detail::FoldGuard& folds, detail::RoundingGuard& 
     const int violations = guard.violations_with(j, candidate);
     const int count = folds.folds({candidate});
     const double cost = (candidate - y) * (candidate - y) / std::max(variance, 1e-300);
-    if (std::make_tuple(violations, count, cost) < std::make_tuple(best_violations, best_folds, best_cost)) {
+    if (std::make_tuple(count, violations, cost) < std::make_tuple(best_folds, best_violations, best_cost)) {
       best = candidate, best_violations = violations, best_folds = count, best_cost = cost;
     }
   }
@@ -489,6 +489,7 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
                              if (folds.active()) prepare(p, q);
                            },
                            [&](double a, double b) { return folds.folds({a, b}); }};
+    view.folds_first = folds.active();
     view.choose = [&](int p) {
       const double nearest = std::round(yr[p]);
       if (apart.determined(view, p)) return nearest;
