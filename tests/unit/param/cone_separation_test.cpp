@@ -78,6 +78,26 @@ TEST(ConeSeparation, TwoPlantedConesCloserThanOneGridUnitNeverShareAPoint) {
   EXPECT_TRUE(is_seamless(t.mesh, t.field, pc, 1e-9));
 }
 
+TEST(ConeSeparation, FoldAwareRoundingOfThePlantedPairFoldsNoMoreThanPlainRounding) {
+  // A +1/4 and a −1/4 cone 0.4 grid units apart: with the fold check the pair's joint choices
+  // are ranked by the folds of their local update before keeping the points apart. Whatever it
+  // picks, the map is seamless and has no more unintended flips before or after the repair.
+  const TwoCones t = two_close_cones(20, 8, 10, 2);
+  ASSERT_EQ(t.field.singularities.size(), 2u);
+  ParamOptions o;
+  o.edge_length = 0.25;
+  o.align_boundary = false;
+  ParamStats plain, aware;
+  compute_parametrization(t.mesh, t.field, o, {}, &plain);
+  o.separate_cones = true;
+  o.fold_aware_rounding = true;
+  const Parametrization p = compute_parametrization(t.mesh, t.field, o, {}, &aware);
+  EXPECT_EQ(aware.nearby_cone_pairs, 1);
+  EXPECT_LE(aware.repair.unintended_before, plain.repair.unintended_before);
+  EXPECT_LE(aware.flipped_other, plain.flipped_other);
+  EXPECT_TRUE(is_seamless(t.mesh, t.field, p, 1e-9));
+}
+
 TEST(ConeSeparation, PairsAreTheConesWithinTwoEdgeLengthsOnly) {
   for (int spacing : {2, 6, 12}) {  // 0.1, 0.3 and 0.6 model units with s = 0.25 (ball 0.5)
     const TwoCones t = two_close_cones(20, 4, 10, spacing);
