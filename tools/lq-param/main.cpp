@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
                "most collisions, but the repair does not always recover the folds it adds)");
   app.add_flag("--fold-aware-rounding", fold_aware,
                "Judge each rounding by the unintended fold-overs a local re-solve around it shows, before "
-               "its energy");
+               "its energy (with --separate-cones also the joint choices of nearby cone pairs; "
+               "experimental: fewer folds on most maps, but not always a better extraction)");
   app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
   cli::add_common_flags(app, ctx);
 

@@ -50,7 +50,11 @@ struct ParamOptions {
   //! more faces than the collisions they avoid. The collisions are counted either way.
   bool separate_cones = false;
   //! Judge every rounding of the solver's dense phase by the unintended fold-overs a local update
-  //! shows around it, before its energy (rounding_folds.h, FoldCheck in mixed_integer_solver.h).
+  //! shows around it, before its energy (rounding_folds.h, FoldCheck in mixed_integer_solver.h);
+  //! with separate_cones, a nearby pair's joint choices too (fewest folds before apart). Off by
+  //! default: it leaves fewer folds and cone collisions on most maps, but the extraction of some
+  //! of them has more boundary edges or non-quad faces than plain rounding gives
+  //! (docs/RESULTS.md).
   bool fold_aware_rounding = false;
   //! Neighbourhood radius of that local update, in rings of the reduced system's graph.
   int fold_rings = 3;
