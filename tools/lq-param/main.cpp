@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
                "Keep nearby singular vertices off one integer point while rounding (each such pair's "
                "last integers rounded jointly to the cheapest point apart; experimental: it avoids "
                "most collisions, but the repair does not always recover the folds it adds)");
+  app.add_flag("--fold-aware-rounding", options.fold_aware_rounding,
+               "Judge each rounding by the unintended fold-overs a local re-solve around it shows, before "
+               "its energy (with --separate-cones also the joint choices of nearby cone pairs; "
+               "experimental: fewer folds on most maps, but not always a better extraction)");
   app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
   cli::add_common_flags(app, ctx);
 
@@ -137,7 +141,7 @@ int main(int argc, char** argv) {
     params["param"] = {{"target_edge_length", options.edge_length}, {"stiffening", options.stiffening_iterations},
                        {"feature_edges_file", features}, {"feature_edges", options.feature_edges.size()}, {"boundary_alignment", options.align_boundary},
                        {"round_per_step", options.solver.variables_per_step}, {"repair", options.repair},
-                       {"separate_cones", options.separate_cones},
+                       {"separate_cones", options.separate_cones}, {"fold_aware_rounding", options.fold_aware_rounding},
                        {"sizing", options.sizing.size() > 0}};
     nlohmann::json side = formats::new_sidecar(formats::kParamSchema.text(), ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);
