@@ -23,7 +23,9 @@ namespace {
 
 nlohmann::json relaxation_json(const lq::relax::RelaxStats& r) {
   return {{"surface_vertices", r.surface_vertices}, {"curve_vertices", r.curve_vertices},
-          {"fixed_vertices", r.fixed_vertices},     {"sweeps", r.sweeps},
+          {"fixed_vertices", r.fixed_vertices},     {"watched_input_samples", r.watched_samples},
+          {"shape_iterations", r.shape_iterations},
+          {"shape_moves_taken_back", r.shape_taken_back}, {"sweeps", r.sweeps},
           {"accepted_steps", r.accepted_steps},     {"rejected_steps", r.rejected_steps},
           {"max_displacement_over_s", r.max_displacement},
           {"folded_corners_before", r.folded_corners_before}, {"folded_corners_after", r.folded_corners_after},
@@ -37,7 +39,10 @@ nlohmann::json options_json(const lq::relax::RelaxOptions& o) {
           {"keep_jacobian", o.keep_jacobian}, {"size_weight", o.size_weight},
           {"smoothing_size_weight", o.smoothing_size_weight},
           {"aspect_weight", o.aspect_weight}, {"deviation_share", o.deviation_share},
-          {"feature_angle_deg", o.feature_angle_deg}, {"reference_length", o.reference_length}};
+          {"hausdorff_growth", o.hausdorff_growth},
+          {"feature_angle_deg", o.feature_angle_deg}, {"reference_length", o.reference_length},
+          {"shape_iterations", o.shape_iterations}, {"shape_damping", o.shape_damping},
+          {"shape_size_weight", o.shape_size_weight}};
 }
 
 }  // namespace
@@ -68,6 +73,17 @@ int main(int argc, char** argv) {
                  "The same bound, as a fraction of s, for vertices whose corners are all valid (shape improvement, "
                  "not untangling); the smaller of the two applies")
       ->capture_default_str();
+  app.add_option("--shape-iterations", options.shape_iterations,
+                 "Local/global shape iterations before the sweeps: every quad's best-fitting square, then one sparse "
+                 "least-squares placement of all vertices (0: sweeps only)")
+      ->capture_default_str();
+  app.add_option("--shape-damping", options.shape_damping,
+                 "Damping of the shape iterations' global step (> 0, dimensionless): larger takes shorter steps")
+      ->capture_default_str();
+  app.add_option("--shape-size-weight", options.shape_size_weight,
+                 "Share of the target squares' side that is s (or the sizing field) rather than the quad's own "
+                 "fitted side, in [0, 1]")
+      ->capture_default_str();
   app.add_option("--max-sweeps", options.max_sweeps, "Bound on the sweeps over all vertices (0: copy the input)")
       ->capture_default_str();
   app.add_option("--keep-jacobian", options.keep_jacobian,
@@ -85,6 +101,10 @@ int main(int argc, char** argv) {
   app.add_option("--deviation-share", options.deviation_share,
                  "A quad's centre may get as far from the input surface as it was, or this fraction of the largest "
                  "such distance over all input quads (dimensionless, >= 0)")
+      ->capture_default_str();
+  app.add_option("--hausdorff-growth", options.hausdorff_growth,
+                 "The distance from the input's vertices and face centroids to the quads may grow to (1 + this) times "
+                 "the raw extraction's largest, never farther (dimensionless, >= 0)")
       ->capture_default_str();
   app.add_option("--feature-angle", feature_angle,
                  "Input edges with a dihedral angle above this (degrees) are feature curves that vertices slide along; "

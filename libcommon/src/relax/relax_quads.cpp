@@ -1,6 +1,7 @@
 #include "lq/relax/relax_quads.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -11,9 +12,12 @@
 #include <Eigen/Geometry>
 
 #include "lq/relax/corner_energy.h"
+#include "lq/relax/coverage_guard.h"
 #include "lq/relax/feature_curves.h"
 #include "lq/relax/quad_quality.h"
 #include "lq/relax/input_surface.h"
+#include "lq/relax/shape_solve.h"
+#include "lq/relax/square_fit.h"
 #include "lq/util/errors.h"
 #include "vertex_roles.h"
 
@@ -57,6 +61,9 @@ class Relaxer {
   bool relax_vertex(int v, double eps);
   bool try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0);
   void count_low_quads(RelaxStats& stats) const;
+  void shape_iterations(RelaxStats& stats);
+  double shape_step(const ShapeSolve& solver, const std::vector<int>& quad_face, RelaxStats& stats);
+  bool quad_acceptable(int q, const std::vector<Eigen::Vector3d>& x, SurfacePoint& center) const;
 
   const QuadMesh& quads_;
   const TriMesh& input_;
@@ -66,6 +73,7 @@ class Relaxer {
   FeatureCurves curves_;
   CornerEnergyParameters energy_;
   VertexRoles roles_;
+  CoverageGuard coverage_;
   std::vector<Eigen::Vector3d> original_, pos_;
   std::vector<double> target_length_;            // per vertex: the edge length its corner aims at
   std::vector<std::vector<Incidence>> incident_;
@@ -82,7 +90,8 @@ class Relaxer {
 Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const RelaxOptions& o,
                  const Eigen::VectorXd* sizing)
     : quads_(quads), input_(input), s_(s), options_(o), surface_(input),
-      curves_(feature_curves(input, o.feature_angle_deg)) {
+      curves_(feature_curves(input, o.feature_angle_deg)),
+      coverage_(quads, input, o.hausdorff_growth, o.max_displacement * s) {
   const double l = o.reference_length > 0 ? o.reference_length : s;
   energy_.inverse_length2 = 1.0 / (l * l);
   energy_.size_weight = o.size_weight;
@@ -242,6 +251,10 @@ bool Relaxer::acceptable(int v, const Eigen::Vector3d& y, double bound) {
       if ((y - w).norm() < std::min(now, kMinEdgeFraction * s_)) return false;
     }
   }
+  const auto at = [&](int w) { return w == v ? y : pos_[size_t(w)]; };
+  for (const Incidence& in : inc)
+    for (int i : coverage_.watched(in.quad))
+      if (!coverage_.covered(i, at)) return false;
   trial_center_.resize(inc.size());
   for (size_t k = 0; k < inc.size(); ++k)
     if (!center_within_limit(inc[k].quad, v, y, trial_center_[k])) return false;
@@ -365,10 +378,117 @@ void Relaxer::count_low_quads(RelaxStats& stats) const {
   }
 }
 
+// Whether quad q with its corners at x keeps its scaled Jacobian floor, no edge shorter than
+// min(its current length, 5% of s), the watched input samples around it covered (coverage_guard.h)
+// and its centre within the deviation limit (`center` gets the centre's foot point).
+bool Relaxer::quad_acceptable(int q, const std::vector<Eigen::Vector3d>& x, SurfacePoint& center) const {
+  const auto& f = quads_.faces[size_t(q)];
+  Eigen::Vector3d p[4];
+  for (int i = 0; i < 4; ++i) p[i] = x[size_t(f[size_t(i)])];
+  if (quad_jacobian(p) < jacobian_floor_[size_t(q)]) return false;
+  for (int i = 0; i < 4; ++i) {
+    const double now = (pos_[size_t(f[size_t(i)])] - pos_[size_t(f[size_t((i + 1) & 3)])]).norm();
+    if ((p[i] - p[(i + 1) & 3]).norm() < std::min(now, kMinEdgeFraction * s_)) return false;
+  }
+  const auto at = [&](int w) { return x[size_t(w)]; };
+  for (int i : coverage_.watched(q))
+    if (!coverage_.covered(i, at)) return false;
+  const Eigen::Vector3d c = 0.25 * (p[0] + p[1] + p[2] + p[3]);
+  center = center_where_[size_t(q)];
+  if (surface_.distance_to_face(c, center) <= deviation_limit_[size_t(q)]) return true;
+  center = surface_.closest_near(c, center);
+  return (center.position - c).norm() <= deviation_limit_[size_t(q)];
+}
+
+// One local/global step: the best-fitting square of every quad in its plane (local), all movable
+// vertices placed at once (global), each projected back onto the input (or its curve). Then the
+// moves that break a bound are taken back: a vertex beyond its displacement bound, and every
+// vertex of a quad that falls below its scaled Jacobian floor, gets a too short edge or a centre
+// too far from the input, until no quad does (taking back moves only returns quads to a state
+// that was acceptable). Returns the largest move kept (model units).
+double Relaxer::shape_step(const ShapeSolve& solver, const std::vector<int>& quad_face, RelaxStats& stats) {
+  freeze_quad_normals();
+  std::vector<std::array<Eigen::Vector3d, 4>> offsets(quad_face.size());
+  for (size_t k = 0; k < quad_face.size(); ++k) {
+    const int q = quad_face[k];
+    const auto& f = quads_.faces[size_t(q)];
+    Eigen::Vector3d p[4];
+    double length = 0;
+    for (int i = 0; i < 4; ++i) {
+      p[i] = pos_[size_t(f[size_t(i)])];
+      length += 0.25 * target_length_[size_t(f[size_t(i)])];
+    }
+    best_fitting_square(p, normal_[size_t(q)], length, options_.shape_size_weight, offsets[k].data());
+  }
+  const std::vector<Eigen::Vector3d> solved = solver.solve(pos_, offsets);
+  const double bound = std::min(options_.max_displacement, options_.smoothing_displacement) * s_;
+  std::vector<Eigen::Vector3d> x = pos_;
+  std::vector<SurfacePoint> where = where_;
+  std::vector<int> segment = roles_.segment;
+  std::vector<char> moved(pos_.size(), 0);
+  for (size_t v = 0; v < pos_.size(); ++v) {
+    if (roles_.role[v] == VertexRole::Fixed || incident_[v].empty()) continue;
+    const double step = (solved[v] - pos_[v]).norm();
+    if (!(step > 0)) continue;
+    const Eigen::Vector3d y = project(int(v), solved[v], 2 * step + kStillFraction * s_, &segment[v], &where[v]);
+    if ((y - original_[v]).norm() > bound) continue;
+    x[v] = y;
+    moved[v] = 1;
+  }
+  std::vector<SurfacePoint> center = center_where_;
+  for (bool again = true; again;) {
+    again = false;
+    for (int q : quad_face) {
+      const auto& f = quads_.faces[size_t(q)];
+      if (!(moved[size_t(f[0])] || moved[size_t(f[1])] || moved[size_t(f[2])] || moved[size_t(f[3])])) continue;
+      if (quad_acceptable(q, x, center[size_t(q)])) continue;
+      for (int w : f)
+        if (moved[size_t(w)]) {
+          moved[size_t(w)] = 0;
+          x[size_t(w)] = pos_[size_t(w)];
+          ++stats.shape_taken_back;
+        }
+      center[size_t(q)] = center_where_[size_t(q)];
+      again = true;
+    }
+  }
+  double largest = 0;
+  for (size_t v = 0; v < pos_.size(); ++v) {
+    if (!moved[v]) continue;
+    largest = std::max(largest, (x[v] - pos_[v]).norm());
+    pos_[v] = x[v];
+    roles_.segment[v] = segment[v];
+    if (where[v].face >= 0) where_[v] = where[v];
+  }
+  center_where_ = center;
+  return largest;
+}
+
+void Relaxer::shape_iterations(RelaxStats& stats) {
+  if (options_.shape_iterations <= 0) return;
+  std::vector<std::array<int, 4>> quads;
+  std::vector<int> quad_face;
+  for (size_t q = 0; q < quads_.faces.size(); ++q) {
+    const auto& f = quads_.faces[q];
+    if (f.size() != 4) continue;
+    quads.push_back({f[0], f[1], f[2], f[3]});
+    quad_face.push_back(int(q));
+  }
+  std::vector<char> movable(pos_.size(), 0);
+  for (size_t v = 0; v < pos_.size(); ++v) movable[v] = roles_.role[v] != VertexRole::Fixed && !incident_[v].empty();
+  const ShapeSolve solver(quads, movable, options_.shape_damping);
+  for (int it = 0; it < options_.shape_iterations; ++it) {
+    ++stats.shape_iterations;
+    if (shape_step(solver, quad_face, stats) < kStillFraction * s_) break;
+  }
+}
+
 QuadMesh Relaxer::run(const Progress& progress, RelaxStats& stats) {
   count_roles(stats);
+  stats.watched_samples = coverage_.watched_samples();
   freeze_quad_normals();
   stats.folded_corners_before = count_folded_corners();
+  shape_iterations(stats);
   std::vector<char> active(pos_.size(), 0), next(pos_.size(), 0);
   for (size_t v = 0; v < pos_.size(); ++v) active[v] = roles_.role[v] != VertexRole::Fixed && !incident_[v].empty();
   double eps_sweep = 1.0;
@@ -422,6 +542,10 @@ void check_options(double s, const RelaxOptions& o) {
   if (!(o.deviation_share >= 0)) throw InputError("relax: the deviation share must be >= 0");
   if (!(o.feature_angle_deg > 0 && o.feature_angle_deg <= 180)) throw InputError("relax: the feature angle must be in (0, 180]");
   if (!(o.reference_length >= 0)) throw InputError("relax: the reference length must be >= 0");
+  if (!(o.hausdorff_growth >= 0)) throw InputError("relax: the Hausdorff growth must be >= 0");
+  if (o.shape_iterations < 0) throw InputError("relax: the number of shape iterations must be >= 0");
+  if (!(o.shape_damping > 0)) throw InputError("relax: the shape step's damping must be > 0");
+  if (!(o.shape_size_weight >= 0 && o.shape_size_weight <= 1)) throw InputError("relax: the shape size weight must be in [0, 1]");
 }
 
 }  // namespace

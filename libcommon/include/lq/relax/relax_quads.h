@@ -15,7 +15,8 @@
 //!    the smallest value over the input's quads)): no quad below where it started unless it stays
 //!    above keep_jacobian, and the mesh's minimum never decreases,
 //!  - no incident edge becomes shorter than min(its current length, 5% of s) (vertices never merge),
-//!  - no incident quad's centre gets farther from the input surface than deviation_share allows;
+//!  - no incident quad's centre gets farther from the input surface than deviation_share allows,
+//!  - the input stays as close to the quads as hausdorff_growth allows (coverage_guard.h);
 //! else the step is halved, and after 12 halvings the vertex stays where it is. Corners that start
 //! folded get the regularized energy (eps > 0, halved every sweep down to 1e-3) until they unfold:
 //! the untangling phase of Garanzha et al. 2021, applied vertex by vertex.
@@ -41,8 +42,16 @@ struct RelaxOptions {
   //! A quad's centre may get as far from the input surface as it was in the input, or this share
   //! of the largest such distance over the input quads, not farther (keeps the Hausdorff distance).
   double deviation_share = 0.5;
+  //! The input -> quads distance at the input's vertices and face centroids may grow to (1 + this)
+  //! times the raw extraction's largest, not farther (coverage_guard.h)
+  double hausdorff_growth = 0.05;
   double feature_angle_deg = 40;   //!< input edges sharper than this (dihedral, degrees) are feature curves; 180: none
   double reference_length = 0;     //!< edge length the energy aims at, model units; 0: s
+  //! Local/global shape iterations before the sweeps (square_fit.h, shape_solve.h); 0: none
+  int shape_iterations = 10;
+  double shape_damping = 0.5;      //!< mu of shape_solve.h: larger takes shorter global steps
+  //! Share of the target squares' side that is the reference length (the rest is the fitted side)
+  double shape_size_weight = 0.0;
 };
 
 //! \brief What the relaxation did.
@@ -50,6 +59,9 @@ struct RelaxStats {
   int surface_vertices = 0;  //!< moved on the surface
   int curve_vertices = 0;    //!< moved along a feature or boundary curve
   int fixed_vertices = 0;    //!< kept in place (corners, non-quad faces, holes of the extraction)
+  int watched_samples = 0;   //!< input samples the Hausdorff bound checks (coverage_guard.h)
+  int shape_iterations = 0;  //!< local/global shape iterations run
+  long shape_taken_back = 0; //!< vertex moves of the shape iterations taken back (a bound broken)
   int sweeps = 0;            //!< sweeps run
   long accepted_steps = 0;   //!< vertex moves accepted
   long rejected_steps = 0;   //!< vertex solves where no trial position was acceptable
