@@ -30,7 +30,8 @@ nlohmann::json relaxation_json(const lq::relax::RelaxStats& r) {
           {"max_displacement_over_s", r.max_displacement},
           {"folded_corners_before", r.folded_corners_before}, {"folded_corners_after", r.folded_corners_after},
           {"quads_below_0.2", r.low_quads}, {"quads_below_0.2_forced", r.low_quads_forced},
-          {"converged", r.converged},               {"seconds", r.seconds}, {"setup_seconds", r.setup_seconds}, {"cpu_seconds", r.cpu_seconds}};
+          {"converged", r.converged},               {"seconds", r.seconds}, {"setup_seconds", r.setup_seconds}, {"cpu_seconds", r.cpu_seconds},
+          {"setup_cpu_seconds", r.setup_cpu_seconds}, {"shape_cpu_seconds", r.shape_cpu_seconds}};
 }
 
 nlohmann::json options_json(const lq::relax::RelaxOptions& o) {

@@ -16,6 +16,8 @@ namespace {
 // Distances, not predicates: the inexact kernel is what they need.
 using K = CGAL::Simple_cartesian<double>;
 
+constexpr double kRoundOff = 1e-9;  // of the displacement bound
+
 K::Point_3 cg(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 
 // Squared distance from x to quad p[0..3] as lq-stats triangulates it (the fan from corner 0).
@@ -77,7 +79,8 @@ CoverageGuard::CoverageGuard(const QuadMesh& quads, const TriMesh& input, double
     d0[i] = (foot[i].position - samples[i]).norm();
     raw_ = std::max(raw_, d0[i]);
   }
-  limit_ = (1 + growth) * raw_;
+  // Round-off of the distances (quads flat on a flat input are at 0 only up to it) never counts.
+  limit_ = (1 + growth) * raw_ + kRoundOff * max_move;
   for (size_t i = 0; i < samples.size(); ++i) {
     if (d0[i] <= limit_ - max_move) continue;
     const int near = triangle_quad[size_t(foot[i].face)];

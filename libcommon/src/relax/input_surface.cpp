@@ -47,12 +47,34 @@ InputSurface::InputSurface(const TriMesh& mesh) : projector_(mesh) {
   if ((hi - lo).norm() > 0) scale_ = (hi - lo).norm();
 }
 
+// The closest point of triangle (a, b, c) to x by its Voronoi regions (vertex, edge, interior),
+// tested in that order from barycentric-like dot products (the method of Ericson, "Real-Time
+// Collision Detection", 5.1.5): no square root, no division on the vertex and edge regions.
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ax = x - a;
+  const double d1 = ab.dot(ax), d2 = ac.dot(ax);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bx = x - b;
+  const double d3 = ab.dot(bx), d4 = ac.dot(bx);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Eigen::Vector3d cx = x - c;
+  const double d5 = ab.dot(cx), d6 = ac.dot(cx);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
 // Only faces of positive area: a zero-area triangle has no plane to project onto.
 Eigen::Vector3d InputSurface::closest_on_face(int f, const Eigen::Vector3d& x) const {
   const size_t i = 3 * size_t(f);
-  const K::Triangle_3 t(cg(corner_[i]), cg(corner_[i + 1]), cg(corner_[i + 2]));
-  const K::Point_3 p = K().construct_projected_point_3_object()(t, cg(x));
-  return {p.x(), p.y(), p.z()};
+  return closest_on_triangle(x, corner_[i], corner_[i + 1], corner_[i + 2]);
 }
 
 // Any face, zero-area ones included (those as their three edges): how far the walk may pass.

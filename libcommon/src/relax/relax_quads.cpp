@@ -29,7 +29,8 @@ constexpr double kEpsilonMin = 1e-3;       // untangling regularization floor (D
 constexpr double kMinEdgeFraction = 0.05;  // of s: no edge is shortened below this (vertices never merge)
 constexpr double kStillFraction = 1e-3;    // of s: a vertex moving less than this did not move
 constexpr double kMaxStepFraction = 0.25;  // of s: one Newton step is at most this long
-constexpr double kLowJacobian = 0.2;       // RelaxStats::low_quads counts quads below this
+constexpr double kLowJacobian = 0.2;
+constexpr double kRoundOff = 1e-9;         // of s: distances to the input below this are 0       // RelaxStats::low_quads counts quads below this
 
 // A quad corner the vertex belongs to: quad q, corner slot (0..3) of the vertex in it.
 struct Incidence {
@@ -138,7 +139,8 @@ void Relaxer::build_incidence() {
     deviation_limit_[q] = (center_where_[q].position - 0.25 * (p[0] + p[1] + p[2] + p[3])).norm();
     worst = std::max(worst, deviation_limit_[q]);
   }
-  for (double& d : deviation_limit_) d = std::max(d, options_.deviation_share * worst);
+  // Round-off of the distances never counts (quads flat on a flat input are at 0 only up to it).
+  for (double& d : deviation_limit_) d = std::max(d, options_.deviation_share * worst) + kRoundOff * s_;
   // A quad may lose quality down to keep_jacobian, but never below its own input value nor below
   // the input's worst quad: the mesh's minimum never decreases.
   double sj_min = 1;
@@ -488,7 +490,9 @@ QuadMesh Relaxer::run(const Progress& progress, RelaxStats& stats) {
   stats.watched_samples = coverage_.watched_samples();
   freeze_quad_normals();
   stats.folded_corners_before = count_folded_corners();
+  const std::clock_t c0 = std::clock();
   shape_iterations(stats);
+  stats.shape_cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
   std::vector<char> active(pos_.size(), 0), next(pos_.size(), 0);
   for (size_t v = 0; v < pos_.size(); ++v) active[v] = roles_.role[v] != VertexRole::Fixed && !incident_[v].empty();
   double eps_sweep = 1.0;
@@ -567,6 +571,7 @@ QuadMesh relax_quads(const QuadMesh& quads, const TriMesh& input, double s, cons
   st = RelaxStats{};
   Relaxer relaxer(quads, input, s, options, &face_sizing);
   st.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  st.setup_cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
   QuadMesh out = relaxer.run(progress, st);
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   st.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;

@@ -43,6 +43,7 @@ TEST(InputSurface, FootPointOnOneTriangleHasKnownAnswersInEachRegion) {
       {{0.5, 0.5, 3}, {0.5, 0.5, 0}},  // interior
       {{-1, -1, 1}, {0, 0, 0}},        // vertex a
       {{3, -1, 0}, {2, 0, 0}},         // vertex b
+      {{-0.5, 4, -1}, {0, 2, 0}},      // vertex c
       {{1, -5, 2}, {1, 0, 0}},         // edge ab
       {{2, 2, 0}, {1, 1, 0}},          // edge bc
       {{-3, 1, 0}, {0, 1, 0}},         // edge ca
@@ -51,6 +52,32 @@ TEST(InputSurface, FootPointOnOneTriangleHasKnownAnswersInEachRegion) {
     EXPECT_LT((surface.closest_near(x, from).position - foot).norm(), 1e-15) << x.transpose();
     EXPECT_LT((surface.closest(x).position - foot).norm(), 1e-15) << x.transpose();
     EXPECT_NEAR(surface.distance_to_face(x, from), (x - foot).norm(), 1e-15) << x.transpose();
+  }
+}
+
+TEST(InputSurface, WalkFootPointIsCgalsOnRandomTriangles) {
+  using K = CGAL::Simple_cartesian<double>;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int t = 0; t < 200; ++t) {
+    TriMesh one;
+    Eigen::Vector3d c[3];
+    OpenMesh::VertexHandle h[3];
+    for (int k = 0; k < 3; ++k) {
+      c[k] = Eigen::Vector3d(u(rng), u(rng), u(rng));
+      h[k] = one.add_vertex({c[k].x(), c[k].y(), c[k].z()});
+    }
+    one.add_face(h[0], h[1], h[2]);
+    const InputSurface surface(one);
+    const SurfacePoint from = surface.closest(c[0]);
+    const K::Triangle_3 tri(K::Point_3(c[0].x(), c[0].y(), c[0].z()), K::Point_3(c[1].x(), c[1].y(), c[1].z()),
+                            K::Point_3(c[2].x(), c[2].y(), c[2].z()));
+    for (int i = 0; i < 20; ++i) {
+      const Eigen::Vector3d x(2 * u(rng), 2 * u(rng), 2 * u(rng));
+      const K::Point_3 p = K().construct_projected_point_3_object()(tri, K::Point_3(x.x(), x.y(), x.z()));
+      EXPECT_LT((surface.closest_near(x, from).position - Eigen::Vector3d(p.x(), p.y(), p.z())).norm(), 1e-12)
+          << "triangle " << t << " point " << i;
+    }
   }
 }
 

@@ -62,11 +62,10 @@ double max_displacement(const QuadMesh& a, const QuadMesh& b) {
   return (a.vertices - b.vertices).rowwise().norm().maxCoeff();
 }
 
-TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
-  const int n = 8;
-  const double h = 0.125;
-  const QuadMesh regular = quad_grid(n, h);
-  QuadMesh jittered = regular;
+// The n by n grid of side h with every vertex but the square's corners moved by up to 0.2 h,
+// boundary vertices along their side.
+QuadMesh jittered_grid(int n, double h) {
+  QuadMesh jittered = quad_grid(n, h);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.2 * h, 0.2 * h);
   for (int j = 0; j <= n; ++j)
@@ -77,8 +76,17 @@ TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
       if (!bx) jittered.vertices(v, 0) += u(rng);  // boundary vertices jitter along their side
       if (!by) jittered.vertices(v, 1) += u(rng);
     }
+  return jittered;
+}
+
+TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
+  const int n = 8;
+  const double h = 0.125;
+  const QuadMesh regular = quad_grid(n, h);
+  const QuadMesh jittered = jittered_grid(n, h);
   const TriMesh plane = test::make_grid(4, 4, 1.0, 1.0);
   RelaxOptions o;
+  o.shape_iterations = 0;  // the sweeps alone (the shape iterations have their own test)
   // Right angles alone do not make the spacing uniform (any tensor grid has them): the size and
   // equal-legs terms do, and they are weighted up to converge in fewer sweeps.
   o.smoothing_size_weight = 0.5;
@@ -94,6 +102,30 @@ TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
   EXPECT_LE(max_displacement(out, jittered), o.max_displacement * h + 1e-12);
   EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.999);
   EXPECT_LT(element_quality(out, h).angle_deviation_max_deg, 0.5);
+}
+
+TEST(RelaxQuads, ShapeIterationsAloneRelaxTheJitteredGridToTheRegularGrid) {
+  // Squares of side h are the regular grid's quads exactly: it is the one minimizer of the
+  // global step's energy with the corners fixed and the sides' vertices on their sides, and the
+  // iterations reach it without a sweep (they stop once no vertex moves by 1e-3 s in one).
+  const int n = 8;
+  const double h = 0.125;
+  const QuadMesh regular = quad_grid(n, h);
+  const QuadMesh jittered = jittered_grid(n, h);
+  const TriMesh plane = test::make_grid(4, 4, 1.0, 1.0);
+  RelaxOptions o;
+  o.max_sweeps = 0;
+  o.shape_iterations = 300;
+  o.shape_size_weight = 1.0;
+  RelaxStats st;
+  const QuadMesh out = relax_quads(jittered, plane, h, o, {}, &st);
+  EXPECT_EQ(out.faces, jittered.faces);
+  EXPECT_EQ(st.sweeps, 0);
+  EXPECT_GT(st.shape_iterations, 10);
+  for (Eigen::Index v = 0; v < out.vertices.rows(); ++v)
+    EXPECT_LT((out.vertices.row(v) - regular.vertices.row(v)).norm(), 1e-2 * h) << "vertex " << v;
+  EXPECT_LE(max_displacement(out, jittered), o.max_displacement * h + 1e-12);
+  EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.999);
 }
 
 TEST(RelaxQuads, SizingFieldMovesTheGridTowardsTheSmallerSizesSide) {

@@ -35,7 +35,8 @@ class CoverageGuard {
   const std::vector<int>& watched(int q) const { return by_quad_[size_t(q)]; }
   //! \brief Whether watched sample i is within the bound with the vertices at `position(v)`.
   bool covered(int i, const std::function<Eigen::Vector3d(int)>& position) const;
-  //! \brief The raw maximum H0 (model units) and the bound (1 + growth) H0.
+  //! \brief The raw maximum H0 (model units) and the bound (1 + growth) H0 (plus 1e-9 max_move for
+  //! round-off).
   double raw_distance() const { return raw_; }
   double limit() const { return limit_; }
   int watched_samples() const { return int(sample_.size()); }

@@ -72,6 +72,8 @@ struct RelaxStats {
   int low_quads_forced = 0;  //!< of those, quads with a fixed vertex or a vertex in at most 2 faces
   bool converged = false;    //!< the last sweep moved no vertex by more than 1e-3 s
   double setup_seconds = 0;  //!< of `seconds`: the set-up on the input (closest-point search, curves, roles)
+  double setup_cpu_seconds = 0;  //!< of `cpu_seconds`: the set-up
+  double shape_cpu_seconds = 0;  //!< of `cpu_seconds`: the shape iterations
   double seconds = 0;        //!< wall time of the relaxation (without reading and quality figures)
   double cpu_seconds = 0;    //!< processor time of the same (single-threaded: wall time on an idle machine)
 };
