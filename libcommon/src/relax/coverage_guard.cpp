@@ -9,6 +9,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include "lq/metrics/surface_projector.h"
+#include "lq/relax/input_surface.h"
 
 namespace lq::relax {
 namespace {
@@ -22,13 +23,18 @@ K::Point_3 cg(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 
 // Squared distance from x to quad p[0..3] as lq-stats triangulates it (the fan from corner 0).
 double quad_distance2(const Eigen::Vector3d& x, const Eigen::Vector3d p[4]) {
-  const K::Point_3 q = cg(x);
   double d2 = std::numeric_limits<double>::infinity();
   for (int t = 1; t <= 2; ++t) {
-    const K::Triangle_3 tri(cg(p[0]), cg(p[t]), cg(p[t + 1]));
-    d2 = std::min(d2, tri.is_degenerate() ? std::min(CGAL::squared_distance(q, K::Segment_3(cg(p[0]), cg(p[t]))),
-                                                     CGAL::squared_distance(q, K::Segment_3(cg(p[t]), cg(p[t + 1]))))
-                                          : CGAL::squared_distance(q, tri));
+    if ((p[t] - p[0]).cross(p[t + 1] - p[0]).squaredNorm() > 0) {
+      d2 = std::min(d2, (closest_on_triangle(x, p[0], p[t], p[t + 1]) - x).squaredNorm());
+      continue;
+    }
+    // A degenerate triangle: its three edges.
+    const K::Point_3 q = cg(x);
+    for (int k : {0, 1, 2}) {
+      const int a = k == 0 ? 0 : t + k - 1, b = k == 2 ? 0 : t + k;
+      d2 = std::min(d2, CGAL::squared_distance(q, K::Segment_3(cg(p[a]), cg(p[b]))));
+    }
   }
   return d2;
 }
@@ -53,7 +59,7 @@ std::vector<Eigen::Vector3d> input_samples(const TriMesh& input) {
 }  // namespace
 
 CoverageGuard::CoverageGuard(const QuadMesh& quads, const TriMesh& input, double growth, double max_move)
-    : quads_(quads), by_quad_(quads.faces.size()) {
+    : quads_(quads), by_quad_(quads.faces.size()), near_of_vertex_(size_t(quads.vertices.rows())) {
   std::vector<Eigen::Vector3d> corners;  // the quads' fan triangles, 2 per quad
   std::vector<int> triangle_quad;
   std::vector<std::vector<int>> quads_at(size_t(quads.vertices.rows()));
@@ -89,14 +95,35 @@ CoverageGuard::CoverageGuard(const QuadMesh& quads, const TriMesh& input, double
       for (int q : quads_at[size_t(v)]) around.push_back(q);
     std::sort(around.begin(), around.end());
     around.erase(std::unique(around.begin(), around.end()), around.end());
+    // The nearest first: it is what covers the sample in most states, the check stops there.
+    std::iter_swap(around.begin(), std::find(around.begin(), around.end(), near));
     const int id = int(sample_.size());
     sample_.push_back(samples[i]);
+    slack_.push_back(limit_ - d0[i]);
+    near_.push_back(near);
+    for (int v : quads.faces[size_t(near)]) near_of_vertex_[size_t(v)].push_back(id);
     for (int q : around) by_quad_[size_t(q)].push_back(id);
     quads_of_.push_back(std::move(around));
   }
+  exposed_.assign(sample_.size(), 0);  // the raw positions: every slack test passes
+}
+
+void CoverageGuard::update(int v, const std::function<Eigen::Vector3d(int)>& position) {
+  for (int i : near_of_vertex_[size_t(v)]) exposed_[size_t(i)] = !within_slack(i, position);
+}
+
+bool CoverageGuard::within_slack(int i, const std::function<Eigen::Vector3d(int)>& position) const {
+  const auto& near = quads_.faces[size_t(near_[size_t(i)])];
+  for (int k = 0; k < 4; ++k)
+    if ((position(near[size_t(k)]) - quads_.vertices.row(near[size_t(k)]).transpose()).norm() > slack_[size_t(i)])
+      return false;
+  return true;
 }
 
 bool CoverageGuard::covered(int i, const std::function<Eigen::Vector3d(int)>& position) const {
+  // The point of the nearest quad that was the sample's foot moved by at most its corners' largest
+  // displacement: within the slack, no distance needs computing.
+  if (within_slack(i, position)) return true;
   const double limit2 = limit_ * limit_;
   for (int q : quads_of_[size_t(i)]) {
     const auto& f = quads_.faces[size_t(q)];

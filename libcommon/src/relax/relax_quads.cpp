@@ -254,9 +254,11 @@ bool Relaxer::acceptable(int v, const Eigen::Vector3d& y, double bound) {
     }
   }
   const auto at = [&](int w) { return w == v ? y : pos_[size_t(w)]; };
+  for (int i : coverage_.near_samples(v))
+    if (!coverage_.covered(i, at)) return false;
   for (const Incidence& in : inc)
     for (int i : coverage_.watched(in.quad))
-      if (!coverage_.covered(i, at)) return false;
+      if (coverage_.exposed(i) && !coverage_.covered(i, at)) return false;
   trial_center_.resize(inc.size());
   for (size_t k = 0; k < inc.size(); ++k)
     if (!center_within_limit(inc[k].quad, v, y, trial_center_[k])) return false;
@@ -355,6 +357,7 @@ bool Relaxer::try_step(int v, const Eigen::Vector3d& d, double bound, double eps
     const Eigen::Vector3d y = project(v, x + t * d, 2 * t * d.norm() + kStillFraction * s_, &segment, &where);
     if (!(local_energy(v, y, eps, nullptr) < e0) || !acceptable(v, y, bound)) continue;
     pos_[size_t(v)] = y;
+    coverage_.update(v, [&](int w) { return pos_[size_t(w)]; });
     roles_.segment[size_t(v)] = segment;
     if (where.face >= 0) where_[size_t(v)] = where;
     for (size_t k = 0; k < incident_[size_t(v)].size(); ++k)
@@ -394,7 +397,7 @@ bool Relaxer::quad_acceptable(int q, const std::vector<Eigen::Vector3d>& x, Surf
   }
   const auto at = [&](int w) { return x[size_t(w)]; };
   for (int i : coverage_.watched(q))
-    if (!coverage_.covered(i, at)) return false;
+    if ((coverage_.exposed(i) || coverage_.near_quad(i) == q) && !coverage_.covered(i, at)) return false;
   const Eigen::Vector3d c = 0.25 * (p[0] + p[1] + p[2] + p[3]);
   center = center_where_[size_t(q)];
   if (surface_.distance_to_face(c, center) <= deviation_limit_[size_t(q)]) return true;
@@ -463,6 +466,8 @@ double Relaxer::shape_step(const ShapeSolve& solver, const std::vector<int>& qua
     if (where[v].face >= 0) where_[v] = where[v];
   }
   center_where_ = center;
+  for (size_t v = 0; v < pos_.size(); ++v)
+    if (moved[v]) coverage_.update(int(v), [&](int w) { return pos_[size_t(w)]; });
   return largest;
 }
 

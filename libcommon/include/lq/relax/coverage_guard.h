@@ -33,8 +33,20 @@ class CoverageGuard {
 
   //! \brief The watched samples attached to face q of the quad mesh (empty for most faces).
   const std::vector<int>& watched(int q) const { return by_quad_[size_t(q)]; }
-  //! \brief Whether watched sample i is within the bound with the vertices at `position(v)`.
+  //! \brief The watched samples whose nearest raw quad has vertex v: a move of v changes their
+  //! slack test.
+  const std::vector<int>& near_samples(int v) const { return near_of_vertex_[size_t(v)]; }
+  //! \brief The nearest raw quad of watched sample i.
+  int near_quad(int i) const { return near_[size_t(i)]; }
+  //! \brief Whether sample i failed its slack test in the last state passed to update(): only then
+  //! can a move of a vertex outside its nearest quad break its bound.
+  bool exposed(int i) const { return exposed_[size_t(i)] != 0; }
+  //! \brief Whether watched sample i is within the bound with the vertices at `position(v)`: its
+  //! nearest quad's corners all within the slack limit - d0 of their raw positions (the foot point
+  //! moved by at most that), else its distance to the quads around it.
   bool covered(int i, const std::function<Eigen::Vector3d(int)>& position) const;
+  //! \brief Vertex v has moved (to position(v)): refresh the exposure of its near samples.
+  void update(int v, const std::function<Eigen::Vector3d(int)>& position);
   //! \brief The raw maximum H0 (model units) and the bound (1 + growth) H0 (plus 1e-9 max_move for
   //! round-off).
   double raw_distance() const { return raw_; }
@@ -42,8 +54,14 @@ class CoverageGuard {
   int watched_samples() const { return int(sample_.size()); }
 
  private:
+  bool within_slack(int i, const std::function<Eigen::Vector3d(int)>& position) const;
+
   const QuadMesh& quads_;
   std::vector<Eigen::Vector3d> sample_;     // watched samples
+  std::vector<double> slack_;               // per watched sample: limit - its raw distance
+  std::vector<int> near_;                   // per watched sample: its nearest raw quad
+  std::vector<char> exposed_;               // per watched sample: its slack test fails
+  std::vector<std::vector<int>> near_of_vertex_;  // per vertex: samples whose nearest quad has it
   std::vector<std::vector<int>> quads_of_;  // per watched sample: the quads it may be covered by
   std::vector<std::vector<int>> by_quad_;   // per face: the watched samples attached to it
   double raw_ = 0, limit_ = 0;

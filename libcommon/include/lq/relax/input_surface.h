@@ -15,6 +15,11 @@
 
 namespace lq::relax {
 
+//! \brief The closest point of triangle (a, b, c) to x (its vertex, edge or interior region).
+//! A degenerate triangle gives a point of one of its edges' lines' segments, not necessarily the closest.
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c);
+
 class InputSurface {
  public:
   //! \param[in] mesh the input triangle mesh; it must outlive this object.
