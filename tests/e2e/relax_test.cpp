@@ -89,6 +89,32 @@ TEST(Relax, RealPipelineOutputIsRelaxedWithTheInputFoundThroughTheSidecars) {
   EXPECT_FALSE(st.contains("edge_length_by_sizing")) << "no sizing field in this pipeline";
 }
 
+TEST(Relax, InputToQuadsDistanceGrowsAtMostByTheHausdorffGrowth) {
+  // The raw quads of the real pipeline, relaxed with the bound at 0 (not farther than the raw at
+  // any of lq-stats' input samples) and at 0.2; the shape iterations and the sweeps both run.
+  const std::string dir = lq::test::temp_dir("relax-hausdorff");
+  const std::string in = lq::test::test_data("bumpy_small_2k.off");
+  const std::string bin = fs::path(relax()).parent_path().string();
+  const std::string makefile = fs::canonical(lq::test::test_data("../../Makefile.pipeline")).string();
+  const auto made = run_command("make --no-print-directory -f " + makefile + " BIN=" + bin + " OUT=" + dir + " IN=" + in +
+                                " S=10% RELAX=0");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const std::string quads = dir + "/bumpy_small_2k.quads.obj";
+  for (double growth : {0.0, 0.2}) {
+    const std::string out = dir + "/g" + std::to_string(int(growth * 10)) + ".relaxed.obj";
+    const auto r = run_command(relax() + " -q " + quads + " -o " + out + " --hausdorff-growth " + std::to_string(growth));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json st = lq::test::read_json(fs::path(out).replace_extension(".json").string())["stats"];
+    const double before = st["before"]["hausdorff"]["input_to_output"].get<double>();
+    const double after = st["hausdorff"]["input_to_output"].get<double>();
+    EXPECT_LE(after, (1 + growth) * before * (1 + 1e-9) + 1e-12) << "growth " << growth;
+    EXPECT_GT(st["relaxation"]["shape_iterations"].get<int>(), 0);
+    EXPECT_GT(st["relaxation"]["watched_input_samples"].get<int>(), 0);
+    EXPECT_LT(st["angle_deviation_mean_deg"].get<double>(), st["before"]["angle_deviation_mean_deg"].get<double>());
+    EXPECT_EQ(obj_faces(out), obj_faces(quads));
+  }
+}
+
 TEST(Relax, SizingFieldOfTheParamStageIsReportedAgainstTheRelaxedEdges) {
   const std::string dir = lq::test::temp_dir("relax-sizing");
   const std::string in = lq::test::test_data("bumpy_small_2k.off");
@@ -243,7 +269,8 @@ TEST(Relax, HelpExplainsEveryFlagWithItsDefault) {
   const auto r = run_command(relax() + " --help");
   ASSERT_EQ(r.exit_code, 0);
   for (const char* flag : {"--max-displacement", "--max-sweeps", "--keep-jacobian", "--size-weight", "--aspect-weight",
-                           "--deviation-share", "--feature-angle", "--reference-length", "--input", "Exit status"})
+                           "--deviation-share", "--feature-angle", "--reference-length", "--input", "--shape-iterations",
+                           "--shape-damping", "--shape-size-weight", "--hausdorff-growth", "Exit status"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   EXPECT_NE(r.out.find("fraction of s"), std::string::npos);
 }
