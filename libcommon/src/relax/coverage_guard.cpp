@@ -59,7 +59,8 @@ std::vector<Eigen::Vector3d> input_samples(const TriMesh& input) {
 }  // namespace
 
 CoverageGuard::CoverageGuard(const QuadMesh& quads, const TriMesh& input, double growth, double max_move)
-    : quads_(quads), by_quad_(quads.faces.size()), near_of_vertex_(size_t(quads.vertices.rows())) {
+    : quads_(quads), by_quad_(quads.faces.size()), near_by_quad_(quads.faces.size()),
+      min_slack_(quads.faces.size(), std::numeric_limits<double>::infinity()), exposed_count_(quads.faces.size(), 0) {
   std::vector<Eigen::Vector3d> corners;  // the quads' fan triangles, 2 per quad
   std::vector<int> triangle_quad;
   std::vector<std::vector<int>> quads_at(size_t(quads.vertices.rows()));
@@ -72,6 +73,7 @@ CoverageGuard::CoverageGuard(const QuadMesh& quads, const TriMesh& input, double
     }
     for (int v : f) quads_at[size_t(v)].push_back(int(q));
   }
+  quads_at_ = quads_at;
   bool any_area = false;
   for (size_t t = 0; 3 * t < corners.size() && !any_area; ++t)
     any_area = (corners[3 * t + 1] - corners[3 * t]).cross(corners[3 * t + 2] - corners[3 * t]).squaredNorm() > 0;
@@ -101,23 +103,48 @@ CoverageGuard::CoverageGuard(const QuadMesh& quads, const TriMesh& input, double
     sample_.push_back(samples[i]);
     slack_.push_back(limit_ - d0[i]);
     near_.push_back(near);
-    for (int v : quads.faces[size_t(near)]) near_of_vertex_[size_t(v)].push_back(id);
+    near_by_quad_[size_t(near)].push_back(id);
+    min_slack_[size_t(near)] = std::min(min_slack_[size_t(near)], limit_ - d0[i]);
     for (int q : around) by_quad_[size_t(q)].push_back(id);
     quads_of_.push_back(std::move(around));
   }
   exposed_.assign(sample_.size(), 0);  // the raw positions: every slack test passes
 }
 
+bool CoverageGuard::corners_within(int q, double slack, const std::function<Eigen::Vector3d(int)>& position) const {
+  for (int w : quads_.faces[size_t(q)])
+    if ((position(w) - quads_.vertices.row(w).transpose()).norm() > slack) return false;
+  return true;
+}
+
+bool CoverageGuard::near_samples_covered(int q, const std::function<Eigen::Vector3d(int)>& position) const {
+  if (near_by_quad_[size_t(q)].empty() || corners_within(q, min_slack_[size_t(q)], position)) return true;
+  for (int i : near_by_quad_[size_t(q)])
+    if (!covered(i, position)) return false;
+  return true;
+}
+
+bool CoverageGuard::exposed_samples_covered(int q, const std::function<Eigen::Vector3d(int)>& position) const {
+  if (exposed_count_[size_t(q)] == 0) return true;
+  for (int i : by_quad_[size_t(q)])
+    if (exposed_[size_t(i)] && !covered(i, position)) return false;
+  return true;
+}
+
 void CoverageGuard::update(int v, const std::function<Eigen::Vector3d(int)>& position) {
-  for (int i : near_of_vertex_[size_t(v)]) exposed_[size_t(i)] = !within_slack(i, position);
+  for (int q : quads_at_[size_t(v)]) {
+    const bool all_within = corners_within(q, min_slack_[size_t(q)], position);
+    for (int i : near_by_quad_[size_t(q)]) {
+      const char now = all_within ? 0 : char(!within_slack(i, position));
+      if (now == exposed_[size_t(i)]) continue;
+      exposed_[size_t(i)] = now;
+      for (int r : quads_of_[size_t(i)]) exposed_count_[size_t(r)] += now ? 1 : -1;
+    }
+  }
 }
 
 bool CoverageGuard::within_slack(int i, const std::function<Eigen::Vector3d(int)>& position) const {
-  const auto& near = quads_.faces[size_t(near_[size_t(i)])];
-  for (int k = 0; k < 4; ++k)
-    if ((position(near[size_t(k)]) - quads_.vertices.row(near[size_t(k)]).transpose()).norm() > slack_[size_t(i)])
-      return false;
-  return true;
+  return corners_within(near_[size_t(i)], slack_[size_t(i)], position);
 }
 
 bool CoverageGuard::covered(int i, const std::function<Eigen::Vector3d(int)>& position) const {

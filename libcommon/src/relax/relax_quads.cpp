@@ -254,11 +254,8 @@ bool Relaxer::acceptable(int v, const Eigen::Vector3d& y, double bound) {
     }
   }
   const auto at = [&](int w) { return w == v ? y : pos_[size_t(w)]; };
-  for (int i : coverage_.near_samples(v))
-    if (!coverage_.covered(i, at)) return false;
   for (const Incidence& in : inc)
-    for (int i : coverage_.watched(in.quad))
-      if (coverage_.exposed(i) && !coverage_.covered(i, at)) return false;
+    if (!coverage_.near_samples_covered(in.quad, at) || !coverage_.exposed_samples_covered(in.quad, at)) return false;
   trial_center_.resize(inc.size());
   for (size_t k = 0; k < inc.size(); ++k)
     if (!center_within_limit(inc[k].quad, v, y, trial_center_[k])) return false;
@@ -396,8 +393,7 @@ bool Relaxer::quad_acceptable(int q, const std::vector<Eigen::Vector3d>& x, Surf
     if ((p[i] - p[(i + 1) & 3]).norm() < std::min(now, kMinEdgeFraction * s_)) return false;
   }
   const auto at = [&](int w) { return x[size_t(w)]; };
-  for (int i : coverage_.watched(q))
-    if ((coverage_.exposed(i) || coverage_.near_quad(i) == q) && !coverage_.covered(i, at)) return false;
+  if (!coverage_.near_samples_covered(q, at) || !coverage_.exposed_samples_covered(q, at)) return false;
   const Eigen::Vector3d c = 0.25 * (p[0] + p[1] + p[2] + p[3]);
   center = center_where_[size_t(q)];
   if (surface_.distance_to_face(c, center) <= deviation_limit_[size_t(q)]) return true;

@@ -31,16 +31,13 @@ class CoverageGuard {
   //! \param[in] max_move bound on every vertex's displacement, model units.
   CoverageGuard(const QuadMesh& quads, const TriMesh& input, double growth, double max_move);
 
-  //! \brief The watched samples attached to face q of the quad mesh (empty for most faces).
-  const std::vector<int>& watched(int q) const { return by_quad_[size_t(q)]; }
-  //! \brief The watched samples whose nearest raw quad has vertex v: a move of v changes their
-  //! slack test.
-  const std::vector<int>& near_samples(int v) const { return near_of_vertex_[size_t(v)]; }
-  //! \brief The nearest raw quad of watched sample i.
-  int near_quad(int i) const { return near_[size_t(i)]; }
-  //! \brief Whether sample i failed its slack test in the last state passed to update(): only then
-  //! can a move of a vertex outside its nearest quad break its bound.
-  bool exposed(int i) const { return exposed_[size_t(i)] != 0; }
+  //! \brief Whether the watched samples whose nearest raw quad is q are within the bound with the
+  //! vertices at position(v) (all at once when q's corners moved less than their least slack).
+  bool near_samples_covered(int q, const std::function<Eigen::Vector3d(int)>& position) const;
+  //! \brief Whether the exposed samples around quad q (those whose slack test failed in the last
+  //! state passed to update(): only they can be uncovered by a move outside their nearest quad)
+  //! are within the bound.
+  bool exposed_samples_covered(int q, const std::function<Eigen::Vector3d(int)>& position) const;
   //! \brief Whether watched sample i is within the bound with the vertices at `position(v)`: its
   //! nearest quad's corners all within the slack limit - d0 of their raw positions (the foot point
   //! moved by at most that), else its distance to the quads around it.
@@ -55,13 +52,17 @@ class CoverageGuard {
 
  private:
   bool within_slack(int i, const std::function<Eigen::Vector3d(int)>& position) const;
+  bool corners_within(int q, double slack, const std::function<Eigen::Vector3d(int)>& position) const;
 
   const QuadMesh& quads_;
   std::vector<Eigen::Vector3d> sample_;     // watched samples
   std::vector<double> slack_;               // per watched sample: limit - its raw distance
   std::vector<int> near_;                   // per watched sample: its nearest raw quad
   std::vector<char> exposed_;               // per watched sample: its slack test fails
-  std::vector<std::vector<int>> near_of_vertex_;  // per vertex: samples whose nearest quad has it
+  std::vector<std::vector<int>> near_by_quad_;    // per face: samples whose nearest quad it is
+  std::vector<double> min_slack_;                 // per face: the least slack of those
+  std::vector<int> exposed_count_;                // per face: exposed samples around it
+  std::vector<std::vector<int>> quads_at_;        // per vertex: its quads
   std::vector<std::vector<int>> quads_of_;  // per watched sample: the quads it may be covered by
   std::vector<std::vector<int>> by_quad_;   // per face: the watched samples attached to it
   double raw_ = 0, limit_ = 0;
