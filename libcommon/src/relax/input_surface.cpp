@@ -47,28 +47,25 @@ InputSurface::InputSurface(const TriMesh& mesh) : projector_(mesh) {
   if ((hi - lo).norm() > 0) scale_ = (hi - lo).norm();
 }
 
-// The closest point of triangle (a, b, c) to x by its Voronoi regions (vertex, edge, interior),
-// tested in that order from barycentric-like dot products (the method of Ericson, "Real-Time
-// Collision Detection", 5.1.5): no square root, no division on the vertex and edge regions.
+// CGAL's projection onto the triangle (its vertex, edge or interior region), so the walk and the
+// AABB tree agree on what "closest" means.
 Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                     const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ax = x - a;
-  const double d1 = ab.dot(ax), d2 = ac.dot(ax);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bx = x - b;
-  const double d3 = ab.dot(bx), d4 = ac.dot(bx);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
-  const Eigen::Vector3d cx = x - c;
-  const double d5 = ab.dot(cx), d6 = ac.dot(cx);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  const K::Triangle_3 t(cg(a), cg(b), cg(c));
+  if (!t.is_degenerate()) {
+    const K::Point_3 p = K().construct_projected_point_3_object()(t, cg(x));
+    return {p.x(), p.y(), p.z()};
+  }
+  // No plane: the closest point of its three edges (clamped projections onto each segment).
+  Eigen::Vector3d best = a;
+  const Eigen::Vector3d corner[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d &p = corner[k], d = corner[(k + 1) % 3] - p;
+    const double len2 = d.squaredNorm();
+    const Eigen::Vector3d f = len2 > 0 ? p + std::clamp((x - p).dot(d) / len2, 0.0, 1.0) * d : p;
+    if ((f - x).squaredNorm() < (best - x).squaredNorm()) best = f;
+  }
+  return best;
 }
 
 // Only faces of positive area: a zero-area triangle has no plane to project onto.

@@ -16,7 +16,7 @@
 namespace lq::relax {
 
 //! \brief The closest point of triangle (a, b, c) to x (its vertex, edge or interior region).
-//! A degenerate triangle gives a point of one of its edges' lines' segments, not necessarily the closest.
+//! A degenerate triangle gives the closest point of its edges.
 Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                     const Eigen::Vector3d& c);
 
