@@ -74,10 +74,8 @@ TEST_P(GeneratedSurface, IsAClosedAllQuadMeshOfItsGenus) {
 // Scales: from a few to a few dozen quads across the smallest feature (the tube of a torus, a
 // handle). Handles whose size is near s are the exception the paper allows (§8), so the coarsest
 // scale keeps the handles at least about six s around.
-// Known failures, left out until the extraction handles them (each one is a flip-free map after
-// the repair, so lq-param is not the cause): the regular torus meshed 155 by 60 (2 cones) at
-// s = 0.15 gives one 8-gon; the two-handle sphere on a 60³ grid at s = 0.15, and on a 48³ grid at
-// s = 0.2, one non-quad face each. Rerun with lq-testmesh and the four stages.
+// The maps whose branch points left one even face (a regular torus meshed 155 by 60, spheres with
+// two handles on 60³ and 48³ grids) are tested in extract_branch_points_test.cpp.
 INSTANTIATE_TEST_SUITE_P(
     Validity, GeneratedSurface,
     ::testing::Values(
@@ -120,9 +118,9 @@ TEST_P(SharedClosedMesh, AtTwoPercentIsAllQuadsManifoldOfItsGenus) {
 
 // Not here, with the reason (run them by hand to see where they stand):
 // - dragon_statue_clean_25k and lucy_statuette_100k: lq-param leaves cone pairs on one integer
-//   point (34 and 2 at 2%); no repair with the integers fixed can orient the faces between them,
-//   and lq-extract drops the faces that would be non-manifold, so the outputs have holes (18 and
-//   24 boundary edges, the dragon also 2 non-quads). The rounding's cone separation is the fix.
+//   point; no repair with the integers fixed can orient the faces between them, and lq-extract
+//   drops the faces that would be non-manifold, so the outputs have holes (figures in
+//   docs/RESULTS.md). Rounding that keeps cones apart without folding more is the fix.
 INSTANTIATE_TEST_SUITE_P(Validity, SharedClosedMesh,
                          ::testing::Values(Shared{"bumpy_small_2k.off", 0}, Shared{"bunny_closed_6k.obj", 0},
                                            Shared{"cad_block_1146164.off", 4}, Shared{"fandisk.off", 0},

@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/mesh/mesh_types.h"
 
 namespace lq::relax {
