@@ -16,10 +16,7 @@ namespace {
 TEST(LqParam, FoldAwareRoundingIsOffByDefaultAndGivesAValidMapWhenAsked) {
   const std::string dir = lq::test::temp_dir("param-fold-rounding");
   const std::string stem = dir + "/bumpy";
-  auto r = run_command(tool_path("lq-normals") + " -q " + lq::test::test_data("bumpy_small_2k.off") + " -o " +
-                       stem + ".normals.ply --relative-edge-length 0.05");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_command(tool_path("lq-field") + " -q " + stem + ".normals.ply -o " + stem + ".field.ply");
+  auto r = lq::test::field_stage(lq::test::test_data("bumpy_small_2k.off"), stem, "--relative-edge-length 0.05");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string param = tool_path("lq-param") + " -q " + stem + ".field.ply -o ";
   r = run_command(param + stem + ".plain.param.ply");

@@ -49,4 +49,11 @@ std::string file_text(const std::string& path) {
   return ss.str();
 }
 
+CommandResult field_stage(const std::string& input, const std::string& stem, const std::string& normals_flags) {
+  const CommandResult normals = run_command(tool_path("lq-normals") + " -q " + input + " -o " + stem + ".normals.ply " +
+                                            normals_flags);
+  if (normals.exit_code != 0) return normals;
+  return run_command(tool_path("lq-field") + " -q " + stem + ".normals.ply -o " + stem + ".field.ply");
+}
+
 }  // namespace lq::test

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "test_meshes.h"
+
 namespace lq::test {
 
 //! \brief No file at all under `dir`: no output, no sidecar, no temporary.
@@ -21,5 +23,8 @@ std::string pipeline_makefile();
 std::string tool_dir();
 //! \brief The whole content of a text file ("" when it cannot be read).
 std::string file_text(const std::string& path);
+//! \brief Run lq-normals (with `normals_flags`) and lq-field on `input`, writing STEM.normals.ply
+//! and STEM.field.ply with their sidecars. \return the first failing run, else lq-field's.
+CommandResult field_stage(const std::string& input, const std::string& stem, const std::string& normals_flags);
 
 }  // namespace lq::test

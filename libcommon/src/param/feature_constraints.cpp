@@ -10,6 +10,19 @@
 #include "lq/util/errors.h"
 
 namespace lq {
+namespace {
+
+// The mesh edge between vertices a and b of a given feature pair.
+int feature_edge_index(const TriMesh& mesh, int a, int b) {
+  const int n = int(mesh.n_vertices());
+  HalfedgeHandle h;
+  if (a >= 0 && b >= 0 && a < n && b < n) h = mesh.find_halfedge(VertexHandle(a), VertexHandle(b));
+  if (!h.is_valid())
+    throw InputError("feature edge (" + std::to_string(a) + "," + std::to_string(b) + ") is not an edge of the mesh");
+  return mesh.edge_handle(h).idx();
+}
+
+}  // namespace
 
 std::vector<DroppedFeatureEdge> feature_chains_at_folds(const TriMesh& mesh,
                                                         const std::vector<std::pair<int, int>>& feature_edges,
@@ -17,13 +30,9 @@ std::vector<DroppedFeatureEdge> feature_chains_at_folds(const TriMesh& mesh,
   std::vector<char> is_feature(mesh.n_edges(), 0);
   std::vector<std::pair<int, int>> pair_of(mesh.n_edges(), {-1, -1});
   for (const auto& [a, b] : feature_edges) {
-    const int n = int(mesh.n_vertices());
-    HalfedgeHandle h;
-    if (a >= 0 && b >= 0 && a < n && b < n) h = mesh.find_halfedge(VertexHandle(a), VertexHandle(b));
-    if (!h.is_valid())
-      throw InputError("feature edge (" + std::to_string(a) + "," + std::to_string(b) + ") is not an edge of the mesh");
-    is_feature[mesh.edge_handle(h).idx()] = 1;
-    pair_of[mesh.edge_handle(h).idx()] = {a, b};
+    const int e = feature_edge_index(mesh, a, b);
+    is_feature[e] = 1;
+    pair_of[e] = {a, b};
   }
   std::vector<char> at_fold(mesh.n_vertices(), 0);
   for (auto f : mesh.faces())
@@ -75,12 +84,7 @@ std::vector<DroppedFeatureEdge> conflicting_feature_edges(const TriMesh& mesh, c
   for (const Singularity& s : field.singularities) singular[s.vertex] = s.quarters != 0 ? 1 : 0;
   std::vector<int> edges;  // mesh edge of each given pair
   for (const auto& [a, b] : feature_edges) {
-    const int n = int(mesh.n_vertices());
-    HalfedgeHandle h;
-    if (a >= 0 && b >= 0 && a < n && b < n) h = mesh.find_halfedge(VertexHandle(a), VertexHandle(b));
-    if (!h.is_valid())
-      throw InputError("feature edge (" + std::to_string(a) + "," + std::to_string(b) + ") is not an edge of the mesh");
-    edges.push_back(mesh.edge_handle(h).idx());
+    edges.push_back(feature_edge_index(mesh, a, b));
   }
   const CutGraph graph = cut_graph(mesh, singular, field.period_jump);
   const CutMesh cut = cut_mesh(mesh, graph.cut);
