@@ -14,7 +14,7 @@
 #include "lq/formats/stage_io.h"
 #include "lq/formats/stage_properties.h"
 #include "lq/param/compute_parametrization.h"
-#include "lq/param/feature_constraints.h"
+#include "lq/param/parametrize_with_features.h"
 #include "lq/util/errors.h"
 
 int main(int argc, char** argv) {
@@ -80,59 +80,13 @@ int main(int argc, char** argv) {
       const cli::CurrentFile reading(ctx, features);
       for (const auto& e : formats::read_edge_list(features)) options.feature_edges.emplace_back(e[0], e[1]);
     }
-    // Drop only the feature edges whose iso-lines conflict, each with its reason.
     const size_t features_given = options.feature_edges.size();
-    for (const DroppedFeatureEdge& d :
-         conflicting_feature_edges(mesh, field, options.feature_edges, options.min_cosine, options.align_boundary)) {
-      ctx.warn("feature edge (" + std::to_string(d.from) + "," + std::to_string(d.to) + ") dropped: " + d.reason);
-      options.feature_edges.erase(std::remove_if(options.feature_edges.begin(), options.feature_edges.end(),
-                                                 [&](const std::pair<int, int>& p) {
-                                                   return (p.first == d.from && p.second == d.to) ||
-                                                          (p.first == d.to && p.second == d.from);
-                                                 }),
-                                  options.feature_edges.end());
-    }
-    ParamStats stats;
-    Parametrization param;
-    try {
-      param = compute_parametrization(mesh, field, options, ctx.progress(), &stats);
-    } catch (const SolverError& e) {
-      // Feature iso-line constraints can contradict the seams' integer translations (e.g. two
-      // feature lines meeting at a non-singular corner); the map without them is still useful.
-      if (options.feature_edges.empty()) throw;
-      ctx.warn(std::string("feature edges could not all be put on integer iso-lines (") + e.what() +
-               "); solved again without feature constraints");
-      options.feature_edges.clear();
-      stats = ParamStats();
-      param = compute_parametrization(mesh, field, options, ctx.progress(), &stats);
-    }
-
-    // A map that folds more than 1% of its faces around feature iso-lines is worth less than one
-    // with fewer features: drop the chains through the folds and solve again, keep the better map.
-    int feature_retries = 0;
-    for (int round = 0; round < 3 && stats.flipped_other > 0.01 * double(mesh.n_faces()); ++round) {
-      const std::vector<DroppedFeatureEdge> drop = feature_chains_at_folds(mesh, options.feature_edges, param.flipped);
-      if (drop.empty()) break;
-      ParamOptions trial = options;
-      for (const DroppedFeatureEdge& d : drop)
-        trial.feature_edges.erase(std::remove(trial.feature_edges.begin(), trial.feature_edges.end(),
-                                              std::make_pair(d.from, d.to)),
-                                  trial.feature_edges.end());
-      ParamStats trial_stats;
-      Parametrization trial_param;
-      try {
-        trial_param = compute_parametrization(mesh, field, trial, ctx.progress(), &trial_stats);
-      } catch (const SolverError&) {
-        break;
-      }
-      ++feature_retries;
-      if (trial_stats.flipped_other >= stats.flipped_other) break;
-      ctx.warn(std::to_string(drop.size()) + " feature edges dropped: their chains ran through " +
-               std::to_string(stats.flipped_other) + " folded faces (" + drop.front().reason + ")");
-      options = std::move(trial);
-      stats = std::move(trial_stats);
-      param = std::move(trial_param);
-    }
+    FeatureParametrization solved = parametrize_with_features(mesh, field, options, ctx.progress());
+    for (const std::string& w : solved.warnings) ctx.warn(w);
+    options.feature_edges = std::move(solved.feature_edges);
+    const Parametrization& param = solved.param;
+    const ParamStats& stats = solved.stats;
+    const int feature_retries = solved.fold_retries;
 
     const formats::StageFile file = formats::param_stage_file(mesh, field.normals, param, options.sizing);
 
