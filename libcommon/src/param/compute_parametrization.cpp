@@ -118,14 +118,8 @@ std::vector<std::string> param_warnings(const ParamStats& st, Eigen::Index faces
   return w;
 }
 
-}  // namespace
-
-Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& field,
-                                        const ParamOptions& options, const Progress& progress,
-                                        ParamStats* stats) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();
-  validate(mesh, field, options);
+//! Per-face target edge length S(f): the sizing field, or s everywhere.
+Eigen::VectorXd target_lengths(const TriMesh& mesh, const ParamOptions& options) {
   const Eigen::Index nf = Eigen::Index(mesh.n_faces());
   Eigen::VectorXd S = options.sizing.size() ? options.sizing
                                             : Eigen::VectorXd::Constant(nf, options.edge_length);
@@ -134,9 +128,18 @@ Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& f
     throw InputError("parametrization: target edge length " + fmt(S.minCoeff()) +
                      " exceeds the bounding-box diagonal " + fmt(diagonal) +
                      " of the mesh: the whole mesh would be a fraction of one quad");
+  return S;
+}
 
+//! #V, 1 for the field's singular vertices (index ≠ 0).
+std::vector<char> singular_vertices(const TriMesh& mesh, const CrossField& field) {
   std::vector<char> singular(mesh.n_vertices(), 0);
   for (const Singularity& s : field.singularities) singular[s.vertex] = s.quarters != 0 ? 1 : 0;
+  return singular;
+}
+
+//! The mesh edges of the options' feature vertex pairs.
+std::vector<int> feature_edge_indices(const TriMesh& mesh, const ParamOptions& options) {
   std::vector<int> features;
   for (const auto& [a, b] : options.feature_edges) {
     const int n = int(mesh.n_vertices());
@@ -147,156 +150,239 @@ Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& f
                        std::to_string(b) + ") is not an edge of the mesh");
     features.push_back(mesh.edge_handle(h).idx());
   }
+  return features;
+}
 
+//! Per-corner (u,v) of the copies' values in x.
+Eigen::MatrixXd corner_uv_of(const CutMesh& cut, const Eigen::VectorXd& x, Eigen::Index nf) {
+  Eigen::MatrixXd uv(nf, 6);
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) uv.block<1, 2>(f, 2 * k) = x.segment<2>(2 * cut.corner_copy[3 * f + k]).transpose();
+  return uv;
+}
+
+//! Everything the cut, the projection and the constraints give, shared by the later steps.
+struct MapSetup {
+  Eigen::VectorXd S;
+  std::vector<char> singular;
+  CutGraph graph;
+  CutMesh cut;
+  ProjectedCross cross;
+  SeamlessConstraints sc;
+  std::vector<std::pair<int, int>> cone_pairs;
+};
+
+MapSetup set_up_map(const TriMesh& mesh, const CrossField& field, const ParamOptions& options,
+                    const Progress& progress) {
+  MapSetup m;
+  m.S = target_lengths(mesh, options);
+  m.singular = singular_vertices(mesh, field);
+  const std::vector<int> features = feature_edge_indices(mesh, options);
   report(progress, 0.0, "param: cut graph");
-  const CutGraph graph = cut_graph(mesh, singular, field.period_jump);
-  const CutMesh cut = cut_mesh(mesh, graph.cut);
-  const ProjectedCross cross = project_cross(mesh, field, graph.face_rotation, options.min_cosine);
+  m.graph = cut_graph(mesh, m.singular, field.period_jump);
+  m.cut = cut_mesh(mesh, m.graph.cut);
+  m.cross = project_cross(mesh, field, m.graph.face_rotation, options.min_cosine);
   report(progress, 0.1, "param: constraints");
-  const SeamlessConstraints sc =
-      seamless_constraints(mesh, graph, cut, cross, singular, features, options.align_boundary);
-  const std::vector<std::pair<int, int>> cone_pairs = nearby_cone_copies(mesh, cut, singular, S);
-  MixedIntegerOptions solver = options.solver;
-  if (options.separate_cones && !solver.check.active()) solver.check = cone_separation_check(cone_pairs);
+  m.sc = seamless_constraints(mesh, m.graph, m.cut, m.cross, m.singular, features, options.align_boundary);
+  m.cone_pairs = nearby_cone_copies(mesh, m.cut, m.singular, m.S);
+  return m;
+}
 
+//! The rounded map of the round with the fewest unintended fold-overs.
+struct RoundedMap {
+  Eigen::MatrixXd uv, J;
+  MixedIntegerResult res;
+  double relaxed_energy = 0;
+  std::vector<char> degenerate;  // zero-area faces: no orientation to flip
+  int rounds_done = 0;
+  double seconds_solve = 0;
+};
+
+//! Unintended fold-overs of a map: faces without a reversed cross and with area that it flips.
+int unintended_folds(const Eigen::MatrixXd& uv, const ProjectedCross& cross, const std::vector<char>& degenerate) {
+  int other = 0;
+  for (Eigen::Index f = 0; f < uv.rows(); ++f)
+    other += !cross.reversed[f] && !degenerate[f] && uv_area(uv, f) < -kDegenerateArea;
+  return other;
+}
+
+//! Bommes 2009 §5 (local stiffening): faces whose distortion δ_f = ‖J_f − Id‖_F stands out from
+//! their neighbours' (the discrete Laplacian of δ) get heavier.
+void stiffen(const TriMesh& mesh, const Eigen::MatrixXd& J, const ParamOptions& options, Eigen::VectorXd& weight) {
+  Eigen::VectorXd delta(J.rows());
+  for (Eigen::Index f = 0; f < J.rows(); ++f) delta[f] = (J.row(f) - Eigen::RowVector4d(1, 0, 0, 1)).norm();
+  for (auto f : mesh.faces()) {
+    double lap = 0;
+    for (auto g : mesh.ff_range(f)) lap += delta[f.idx()] - delta[g.idx()];
+    weight[f.idx()] += std::min(options.stiffening_c * std::abs(lap), options.stiffening_max);
+  }
+}
+
+//! One mixed-integer solve of E_orient with face weights `weight`, its map in `out`.
+void solve_round(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options, MixedIntegerOptions& solver,
+                 const Eigen::VectorXd& weight, const Progress& sub, RoundedMap& out) {
+  const OrientationEnergy E = orientation_energy(mesh, m.cut, m.cross, m.S, weight, m.sc.n_variables);
+  out.degenerate = E.degenerate;
+  if (options.fold_aware_rounding && !options.solver.folds.active())
+    solver.folds = unintended_fold_check(m.cut, m.cross, E.degenerate, options.fold_rings);
+  MixedIntegerProblem problem;
+  // E = ‖Ax − b‖² = xᵀ(AᵀA)x − 2(Aᵀb)ᵀx + const = ½xᵀHx − gᵀx + const.
+  problem.H = 2.0 * Eigen::SparseMatrix<double>(E.A.transpose() * E.A);
+  problem.g = 2.0 * (E.A.transpose() * E.b);
+  problem.C = m.sc.C;
+  problem.d = m.sc.d;
+  problem.integer_variables = m.sc.integer_variables;
+  const auto ts = std::chrono::steady_clock::now();
+  out.res = solve_mixed_integer(problem, solver, sub);
+  out.seconds_solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+  // The solver's energy omits the constant bᵀb of ‖Ax − b‖².
+  out.relaxed_energy = out.res.relaxed_energy + E.b.squaredNorm();
+  out.uv = corner_uv_of(m.cut, out.res.x, Eigen::Index(mesh.n_faces()));
+  if (!out.uv.allFinite()) throw SolverError("parametrization: the mixed-integer solve gave non-finite (u,v)");
+  out.J = frame_jacobians(mesh, m.cross, m.S, out.uv);
+}
+
+//! The mixed-integer solve, with stiffening rounds if asked. Stiffening targets the fold-overs
+//! nobody asked for: keep the round with the fewest, stop when there are none left.
+RoundedMap solve_with_stiffening(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options,
+                                 const Progress& progress) {
+  MixedIntegerOptions solver = options.solver;
+  if (options.separate_cones && !solver.check.active()) solver.check = cone_separation_check(m.cone_pairs);
+  const Eigen::Index nf = Eigen::Index(mesh.n_faces());
   Eigen::VectorXd weight = Eigen::VectorXd::Ones(nf);
-  Eigen::MatrixXd uv(nf, 6), best_uv;
-  MixedIntegerResult res, best_res;
-  Eigen::MatrixXd J, best_J;
-  double seconds_solve = 0, relaxed_energy = 0, best_relaxed = 0;
-  std::vector<char> mesh_degenerate;  // zero-area faces: no orientation to flip
-  int best_other = -1, rounds_done = 0;
+  RoundedMap now, best;
+  int best_other = -1;
   const int rounds = options.stiffening_iterations + 1;
   for (int round = 0; round < rounds; ++round) {
     const double f0 = 0.15 + 0.8 * round / rounds, f1 = 0.15 + 0.8 * (round + 1) / rounds;
     report(progress, f0, "param: solve");
-    const OrientationEnergy E = orientation_energy(mesh, cut, cross, S, weight, sc.n_variables);
-    mesh_degenerate = E.degenerate;
-    if (options.fold_aware_rounding && !options.solver.folds.active())
-      solver.folds = unintended_fold_check(cut, cross, E.degenerate, options.fold_rings);
-    MixedIntegerProblem problem;
-    // E = ‖Ax − b‖² = xᵀ(AᵀA)x − 2(Aᵀb)ᵀx + const = ½xᵀHx − gᵀx + const.
-    problem.H = 2.0 * Eigen::SparseMatrix<double>(E.A.transpose() * E.A);
-    problem.g = 2.0 * (E.A.transpose() * E.b);
-    problem.C = sc.C;
-    problem.d = sc.d;
-    problem.integer_variables = sc.integer_variables;
     const Progress sub = [&](double f, const std::string& phase) {
       return progress ? progress(f0 + (f1 - f0) * f, phase) : true;
     };
-    const auto ts = std::chrono::steady_clock::now();
-    res = solve_mixed_integer(problem, solver, sub);
-    seconds_solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
-    // The solver's energy omits the constant bᵀb of ‖Ax − b‖².
-    relaxed_energy = res.relaxed_energy + E.b.squaredNorm();
-    for (Eigen::Index f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) uv.block<1, 2>(f, 2 * k) = res.x.segment<2>(2 * cut.corner_copy[3 * f + k]).transpose();
-    if (!uv.allFinite()) throw SolverError("parametrization: the mixed-integer solve gave non-finite (u,v)");
-    J = frame_jacobians(mesh, cross, S, uv);
-    // Stiffening targets the fold-overs nobody asked for: keep the round with the fewest, stop
-    // when there are none left.
-    int other = 0;
-    for (Eigen::Index f = 0; f < nf; ++f)
-      other += !cross.reversed[f] && !mesh_degenerate[f] && uv_area(uv, f) < -kDegenerateArea;
-    rounds_done = round;
+    solve_round(mesh, m, options, solver, weight, sub, now);
+    const int other = unintended_folds(now.uv, m.cross, now.degenerate);
+    now.rounds_done = round;
     if (best_other < 0 || other < best_other) {
       best_other = other;
-      best_uv = uv;
-      best_res = res;
-      best_J = J;
-      best_relaxed = relaxed_energy;
+      best = now;
     }
     if (round + 1 == rounds || other == 0) break;
-    // Bommes 2009 §5 (local stiffening): faces whose distortion δ_f = ‖J_f − Id‖_F stands out from
-    // their neighbours' (the discrete Laplacian of δ) get heavier.
-    Eigen::VectorXd delta(nf);
-    for (Eigen::Index f = 0; f < nf; ++f) delta[f] = (J.row(f) - Eigen::RowVector4d(1, 0, 0, 1)).norm();
-    for (auto f : mesh.faces()) {
-      double lap = 0;
-      for (auto g : mesh.ff_range(f)) lap += delta[f.idx()] - delta[g.idx()];
-      weight[f.idx()] += std::min(options.stiffening_c * std::abs(lap), options.stiffening_max);
-    }
+    stiffen(mesh, now.J, options, weight);
   }
-  uv = best_uv;
-  res = best_res;
-  J = best_J;
-  relaxed_energy = best_relaxed;
-  RepairStats repair_stats;
-  if (options.repair) {
-    report(progress, 0.95, "param: injectivity repair");
-    RepairOptions ro = options.repair_options;
-    const double before = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-    if (options.repair_time_fraction > 0)
-      ro.max_seconds = std::max(options.repair_min_seconds, options.repair_time_fraction * before);
-    std::vector<int> fixed = sc.integer_variables;
-    fixed.insert(fixed.end(), sc.integer_coordinates.begin(), sc.integer_coordinates.end());
-    for (Eigen::Index i = 2 * cut.copies(); i < sc.n_variables; ++i) fixed.push_back(int(i));
-    res.x = repair_injectivity(mesh, cut, cross, S, sc.C, sc.d, fixed, res.x, ro, &repair_stats);
-    for (Eigen::Index f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) uv.block<1, 2>(f, 2 * k) = res.x.segment<2>(2 * cut.corner_copy[3 * f + k]).transpose();
-    J = frame_jacobians(mesh, cross, S, uv);
-  }
+  best.degenerate = now.degenerate;
+  best.rounds_done = now.rounds_done;
+  best.seconds_solve = now.seconds_solve;
+  return best;
+}
 
-  Parametrization p;
-  p.corner_uv = uv;
-  p.seam = graph.cut;
+//! The injectivity repair of the rounded map with the integers fixed (repair_injectivity.h).
+RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options, std::clock_t cpu0,
+                       const Progress& progress, RoundedMap& map) {
+  RepairStats repair_stats;
+  report(progress, 0.95, "param: injectivity repair");
+  RepairOptions ro = options.repair_options;
+  const double before = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  if (options.repair_time_fraction > 0)
+    ro.max_seconds = std::max(options.repair_min_seconds, options.repair_time_fraction * before);
+  std::vector<int> fixed = m.sc.integer_variables;
+  fixed.insert(fixed.end(), m.sc.integer_coordinates.begin(), m.sc.integer_coordinates.end());
+  for (Eigen::Index i = 2 * m.cut.copies(); i < m.sc.n_variables; ++i) fixed.push_back(int(i));
+  map.res.x = repair_injectivity(mesh, m.cut, m.cross, m.S, m.sc.C, m.sc.d, fixed, map.res.x, ro, &repair_stats);
+  map.uv = corner_uv_of(m.cut, map.res.x, Eigen::Index(mesh.n_faces()));
+  map.J = frame_jacobians(mesh, m.cross, m.S, map.uv);
+  return repair_stats;
+}
+
+//! The flipped flags of the map and its orientation and energy figures.
+void orientation_figures(const MapSetup& m, const RoundedMap& map, Parametrization& p, ParamStats& st) {
+  const Eigen::Index nf = map.uv.rows();
   p.flipped.assign(nf, 0);
-  ParamStats st;
   for (Eigen::Index f = 0; f < nf; ++f) {
-    const double area = uv_area(uv, f);
-    if (std::abs(area) <= kDegenerateArea || mesh_degenerate[f]) {
+    const double area = uv_area(map.uv, f);
+    if (std::abs(area) <= kDegenerateArea || map.degenerate[f]) {
       ++st.degenerate;
     } else if (area < -kDegenerateArea) {
       p.flipped[f] = 1;
       ++st.flipped;
-      ++(cross.reversed[f] ? st.flipped_intended : st.flipped_other);
+      ++(m.cross.reversed[f] ? st.flipped_intended : st.flipped_other);
     }
-    if (cross.reversed[f]) ++st.reversed_crosses;
-    const double ideal = cross.projected_area[f] / (S[f] * S[f]);
-    st.energy += ideal * (J.row(f) - Eigen::RowVector4d(1, 0, 0, 1)).squaredNorm();
+    if (m.cross.reversed[f]) ++st.reversed_crosses;
+    const double ideal = m.cross.projected_area[f] / (m.S[f] * m.S[f]);
+    st.energy += ideal * (map.J.row(f) - Eigen::RowVector4d(1, 0, 0, 1)).squaredNorm();
     st.relative_energy += 2 * ideal;
   }
   st.relative_energy = st.relative_energy > 0 ? st.energy / st.relative_energy : 0;
+}
+
+//! The largest side of the (u,v) bounding box; a map smaller than one quad is an input error.
+double uv_extent(const Eigen::MatrixXd& uv, double edge_length) {
+  const Eigen::Index nf = uv.rows();
   Eigen::VectorXd us(3 * nf), vs(3 * nf);
   for (Eigen::Index f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       us[3 * f + k] = uv(f, 2 * k);
       vs[3 * f + k] = uv(f, 2 * k + 1);
     }
-  st.uv_extent = std::max(us.maxCoeff() - us.minCoeff(), vs.maxCoeff() - vs.minCoeff());
-  if (!(st.uv_extent >= 1))
-    throw InputError("parametrization: target edge length " + fmt(options.edge_length) +
+  const double extent = std::max(us.maxCoeff() - us.minCoeff(), vs.maxCoeff() - vs.minCoeff());
+  if (!(extent >= 1))
+    throw InputError("parametrization: target edge length " + fmt(edge_length) +
                      " is too large for this mesh: the parametrization spans " +
-                     fmt(st.uv_extent) + " grid units, less than one quad");
+                     fmt(extent) + " grid units, less than one quad");
+  return extent;
+}
 
-  st.vertex_copies = cut.copies();
+//! The cut, constraint and solver figures.
+void structure_figures(const TriMesh& mesh, const MapSetup& m, const RoundedMap& map, const RepairStats& repair,
+                       ParamStats& st) {
+  st.vertex_copies = m.cut.copies();
   for (auto e : mesh.edges())
-    if (graph.cut[e.idx()]) {
+    if (m.graph.cut[e.idx()]) {
       ++st.cut_edges;
       if (!mesh.is_boundary(e)) ++st.seam_edges;
     }
-  st.seam_chains = int(sc.chains.size());
-  st.singularities = int(std::count(singular.begin(), singular.end(), 1));
-  st.integer_variables = int(sc.integer_variables.size());
-  st.constraints = int(sc.C.rows());
-  st.rounding_steps = res.rounding_steps;
-  st.full_solves = res.full_solves;
-  st.max_constraint_residual = std::max({res.max_constraint_residual, repair_stats.max_constraint_residual,
-                                         grid_residual(sc, res.x, cut.copies())});
-  st.repair = repair_stats;
-  st.stiffening_done = rounds_done;
-  st.pinned_variables = res.zero_energy_variables;
-  st.degenerate_faces = int(std::count(mesh_degenerate.begin(), mesh_degenerate.end(), 1));
-  st.nearby_cone_pairs = int(cone_pairs.size());
-  st.cones_on_one_point = cones_on_one_point(cone_pairs, res.x);
-  st.cone_rejections = res.check_rejections;
-  st.cones_kept_apart = res.apart_fixed;
-  st.fold_rejections = res.fold_rejections;
+  st.seam_chains = int(m.sc.chains.size());
+  st.singularities = int(std::count(m.singular.begin(), m.singular.end(), 1));
+  st.integer_variables = int(m.sc.integer_variables.size());
+  st.constraints = int(m.sc.C.rows());
+  st.rounding_steps = map.res.rounding_steps;
+  st.full_solves = map.res.full_solves;
+  st.max_constraint_residual = std::max({map.res.max_constraint_residual, repair.max_constraint_residual,
+                                         grid_residual(m.sc, map.res.x, m.cut.copies())});
+  st.repair = repair;
+  st.stiffening_done = map.rounds_done;
+  st.pinned_variables = map.res.zero_energy_variables;
+  st.degenerate_faces = int(std::count(map.degenerate.begin(), map.degenerate.end(), 1));
+  st.nearby_cone_pairs = int(m.cone_pairs.size());
+  st.cones_on_one_point = cones_on_one_point(m.cone_pairs, map.res.x);
+  st.cone_rejections = map.res.check_rejections;
+  st.cones_kept_apart = map.res.apart_fixed;
+  st.fold_rejections = map.res.fold_rejections;
+  st.relaxed_energy = map.relaxed_energy;
+}
+
+}  // namespace
+
+Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& field,
+                                        const ParamOptions& options, const Progress& progress,
+                                        ParamStats* stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  validate(mesh, field, options);
+  const MapSetup m = set_up_map(mesh, field, options, progress);
+  RoundedMap map = solve_with_stiffening(mesh, m, options, progress);
+  const RepairStats repair = options.repair ? repair_map(mesh, m, options, cpu0, progress, map) : RepairStats{};
+
+  Parametrization p;
+  p.corner_uv = map.uv;
+  p.seam = m.graph.cut;
+  ParamStats st;
+  orientation_figures(m, map, p, st);
+  st.uv_extent = uv_extent(map.uv, options.edge_length);
+  structure_figures(mesh, m, map, repair, st);
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  st.seconds_solve = seconds_solve;
-  st.seconds_setup = st.seconds - seconds_solve;
-  st.relaxed_energy = relaxed_energy;
-  st.warnings = param_warnings(st, nf);
+  st.seconds_solve = map.seconds_solve;
+  st.seconds_setup = st.seconds - map.seconds_solve;
+  st.warnings = param_warnings(st, Eigen::Index(mesh.n_faces()));
   report(progress, 1.0, "param: done");
   if (stats) *stats = st;
   return p;
