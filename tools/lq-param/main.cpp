@@ -52,6 +52,10 @@ int main(int argc, char** argv) {
                "Judge each rounding by the unintended fold-overs a local re-solve around it shows, before "
                "its energy (with --separate-cones also the joint choices of nearby cone pairs; "
                "experimental: fewer folds on most maps, but not always a better extraction)");
+  app.add_flag("--branch-points-invalid", options.branch_points_invalid,
+               "Count branch points (vertices whose (u,v) corner angles do not sum to what their index "
+               "implies) as invalid next to the unintended fold-overs: in the stiffening's choice of round "
+               "and in the repair, undone when it leaves more of both (experimental)");
   app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
   cli::add_common_flags(app, ctx);
 
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
                        {"feature_edges_file", features}, {"feature_edges", options.feature_edges.size()}, {"boundary_alignment", options.align_boundary},
                        {"round_per_step", options.solver.variables_per_step}, {"repair", options.repair},
                        {"separate_cones", options.separate_cones}, {"fold_aware_rounding", options.fold_aware_rounding},
+                       {"branch_points_invalid", options.branch_points_invalid},
                        {"sizing", options.sizing.size() > 0}};
     nlohmann::json side = formats::new_sidecar(formats::kParamSchema.text(), ctx.tool(), ctx.argv(), params);
     formats::add_input(side, input);

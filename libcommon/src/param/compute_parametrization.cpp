@@ -11,6 +11,7 @@
 #include "lq/param/cone_separation.h"
 #include "lq/param/cut_graph.h"
 #include "lq/param/cut_mesh.h"
+#include "lq/param/map_validity.h"
 #include "lq/param/orientation_energy.h"
 #include "lq/param/projected_cross.h"
 #include "lq/param/rounding_folds.h"
@@ -165,6 +166,7 @@ Eigen::MatrixXd corner_uv_of(const CutMesh& cut, const Eigen::VectorXd& x, Eigen
 struct MapSetup {
   Eigen::VectorXd S;
   std::vector<char> singular;
+  std::vector<int> quarters;  // #V, the field's index in quarter turns
   CutGraph graph;
   CutMesh cut;
   ProjectedCross cross;
@@ -177,6 +179,7 @@ MapSetup set_up_map(const TriMesh& mesh, const CrossField& field, const ParamOpt
   MapSetup m;
   m.S = target_lengths(mesh, options);
   m.singular = singular_vertices(mesh, field);
+  m.quarters = vertex_quarters(mesh, field.singularities);
   const std::vector<int> features = feature_edge_indices(mesh, options);
   report(progress, 0.0, "param: cut graph");
   m.graph = cut_graph(mesh, m.singular, field.period_jump);
@@ -196,6 +199,7 @@ struct RoundedMap {
   std::vector<char> degenerate;  // zero-area faces: no orientation to flip
   int rounds_done = 0;
   double seconds_solve = 0;
+  int branch_vertices = -1;  // of uv, once counted (map_validity.h)
 };
 
 //! Unintended fold-overs of a map: faces without a reversed cross and with area that it flips.
@@ -204,6 +208,22 @@ int unintended_folds(const Eigen::MatrixXd& uv, const ProjectedCross& cross, con
   for (Eigen::Index f = 0; f < uv.rows(); ++f)
     other += !cross.reversed[f] && !degenerate[f] && uv_area(uv, f) < -kDegenerateArea;
   return other;
+}
+
+//! Branch points of a map (map_validity.h).
+VertexWindings windings_of(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options,
+                           const Eigen::MatrixXd& uv, const std::vector<char>& degenerate) {
+  return vertex_windings(mesh, uv, m.quarters, degenerate, options.align_boundary);
+}
+
+//! What the validity decisions minimise: the unintended fold-overs, plus the branch points if
+//! the options count them as invalid.
+int invalid_count(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options, RoundedMap& map) {
+  const int folds = unintended_folds(map.uv, m.cross, map.degenerate);
+  if (!options.branch_points_invalid) return folds;
+  if (map.branch_vertices < 0)
+    map.branch_vertices = int(windings_of(mesh, m, options, map.uv, map.degenerate).branch.size());
+  return folds + map.branch_vertices;
 }
 
 //! Bommes 2009 §5 (local stiffening): faces whose distortion δ_f = ‖J_f − Id‖_F stands out from
@@ -260,7 +280,8 @@ RoundedMap solve_with_stiffening(const TriMesh& mesh, const MapSetup& m, const P
       return progress ? progress(f0 + (f1 - f0) * f, phase) : true;
     };
     solve_round(mesh, m, options, solver, weight, sub, now);
-    const int other = unintended_folds(now.uv, m.cross, now.degenerate);
+    now.branch_vertices = -1;
+    const int other = invalid_count(mesh, m, options, now);
     now.rounds_done = round;
     if (best_other < 0 || other < best_other) {
       best_other = other;
@@ -275,9 +296,14 @@ RoundedMap solve_with_stiffening(const TriMesh& mesh, const MapSetup& m, const P
   return best;
 }
 
-//! The injectivity repair of the rounded map with the integers fixed (repair_injectivity.h).
+//! The injectivity repair of the rounded map with the integers fixed (repair_injectivity.h). With
+//! branch points counted as invalid, a repair that leaves more unintended folds and branch points
+//! together than the rounded map had is undone: untangling can turn a fold into a branch point.
 RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options, std::clock_t cpu0,
-                       const Progress& progress, RoundedMap& map) {
+                       const Progress& progress, RoundedMap& map, bool& undone) {
+  undone = false;
+  const RoundedMap rounded = options.branch_points_invalid ? map : RoundedMap{};
+  const int invalid_before = options.branch_points_invalid ? invalid_count(mesh, m, options, map) : 0;
   RepairStats repair_stats;
   report(progress, 0.95, "param: injectivity repair");
   RepairOptions ro = options.repair_options;
@@ -290,6 +316,18 @@ RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOption
   map.res.x = repair_injectivity(mesh, m.cut, m.cross, m.S, m.sc.C, m.sc.d, fixed, map.res.x, ro, &repair_stats);
   map.uv = corner_uv_of(m.cut, map.res.x, Eigen::Index(mesh.n_faces()));
   map.J = frame_jacobians(mesh, m.cross, m.S, map.uv);
+  map.branch_vertices = -1;
+  if (options.branch_points_invalid && repair_stats.accepted &&
+      invalid_count(mesh, m, options, map) > invalid_before) {
+    const double seconds_solve = map.seconds_solve;
+    map = rounded;
+    map.seconds_solve = seconds_solve;
+    undone = true;
+    repair_stats.accepted = false;
+    repair_stats.bad_after = repair_stats.bad_before;
+    repair_stats.unintended_after = repair_stats.unintended_before;
+    repair_stats.max_constraint_residual = 0;
+  }
   return repair_stats;
 }
 
@@ -312,6 +350,16 @@ void orientation_figures(const MapSetup& m, const RoundedMap& map, Parametrizati
     st.relative_energy += 2 * ideal;
   }
   st.relative_energy = st.relative_energy > 0 ? st.energy / st.relative_energy : 0;
+}
+
+//! The branch points of the returned map and of the rounded one.
+void branch_figures(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options, const RoundedMap& map,
+                    int rounded_branch, ParamStats& st) {
+  const VertexWindings w = windings_of(mesh, m, options, map.uv, map.degenerate);
+  st.branch_vertices = int(w.branch.size());
+  st.branch_vertices_boundary = w.boundary_branch;
+  st.branch_vertices_rounded = rounded_branch < 0 ? st.branch_vertices : rounded_branch;
+  st.winding_unjudged_vertices = w.unjudged;
 }
 
 //! The largest side of the (u,v) bounding box; a map smaller than one quad is an input error.
@@ -370,13 +418,19 @@ Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& f
   validate(mesh, field, options);
   const MapSetup m = set_up_map(mesh, field, options, progress);
   RoundedMap map = solve_with_stiffening(mesh, m, options, progress);
-  const RepairStats repair = options.repair ? repair_map(mesh, m, options, cpu0, progress, map) : RepairStats{};
+  const int rounded_branch =
+      options.repair ? int(windings_of(mesh, m, options, map.uv, map.degenerate).branch.size()) : -1;
+  bool repair_undone = false;
+  const RepairStats repair =
+      options.repair ? repair_map(mesh, m, options, cpu0, progress, map, repair_undone) : RepairStats{};
 
   Parametrization p;
   p.corner_uv = map.uv;
   p.seam = m.graph.cut;
   ParamStats st;
   orientation_figures(m, map, p, st);
+  branch_figures(mesh, m, options, map, rounded_branch, st);
+  st.repair_undone_for_branch_points = repair_undone;
   st.uv_extent = uv_extent(map.uv, options.edge_length);
   structure_figures(mesh, m, map, repair, st);
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -56,6 +56,12 @@ struct ParamOptions {
   //! of them has more boundary edges or non-quad faces than plain rounding gives
   //! (docs/RESULTS.md).
   bool fold_aware_rounding = false;
+  //! Count branch points (map_validity.h: vertices whose (u,v) corner angles do not sum to what
+  //! their index implies, with no flipped face around them) as invalid next to the unintended
+  //! fold-overs wherever that count decides: the stiffening round kept and its early stop, and the
+  //! repair, which is undone when it leaves more of both together than the rounded map had
+  //! (untangling can turn a fold into a branch point). Off by default (docs/RESULTS.md).
+  bool branch_points_invalid = false;
   //! Neighbourhood radius of that local update, in rings of the reduced system's graph.
   int fold_rings = 3;
   //! Rounding strategy of the mixed-integer solver. The default differs from
@@ -109,6 +115,11 @@ struct ParamStats {
   int cone_rejections = 0;       //!< single roundings where that check chose another candidate
   int cones_kept_apart = 0;      //!< pairs whose last integers that check rounded jointly off one point
   int fold_rejections = 0;       //!< roundings where the fold check chose another candidate
+  int branch_vertices = 0;       //!< branch points of the map (map_validity.h), boundary included
+  int branch_vertices_boundary = 0;  //!< ... of them on the boundary
+  int branch_vertices_rounded = 0;   //!< branch points of the rounded map, before the repair
+  int winding_unjudged_vertices = 0; //!< vertices next to a flipped or collapsed face (not judged)
+  bool repair_undone_for_branch_points = false;  //!< branch_points_invalid undid the repair
   //! What the figures above show to be broken (empty when fine), one sentence each.
   std::vector<std::string> warnings;
   double relaxed_energy = 0;     //!< E_orient of the relaxed optimum of the last solve (a lower
