@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "lq/field/compute_cross_field.h"
+#include "lq/mesh/face_geometry.h"
 #include "lq/normals/filter_normals.h"
 #include "lq/param/compute_parametrization.h"
 #include "lq/param/cut_mesh.h"
@@ -193,6 +194,39 @@ TEST(MapValidity, SphereMapHasTheEulerCharacteristicAndNoBranchPoint) {
   // a turn for a ±1/2): what the field asks is what the map did.
   const VertexWindings plain = vertex_windings(mesh, p.corner_uv, {}, {}, true);
   for (auto v : mesh.vertices()) EXPECT_EQ(plain.excess_quarters[v.idx()], -q[v.idx()]) << "vertex " << v.idx();
+}
+
+TEST(MapValidity, BranchPointsInvalidNeverWritesMoreFoldsAndBranchPointsThanRounding) {
+  // A turning field on a square whose least-squares map folds (the repair test's field).
+  const TriMesh mesh = make_grid(24, 24, 1.0, 1.0);
+  const Eigen::MatrixX3d C = face_barycenters(mesh);
+  Eigen::MatrixX3d dir(C.rows(), 3);
+  for (Eigen::Index f = 0; f < C.rows(); ++f) {
+    const double t = 2 * M_PI * 0.5 * C(f, 0);
+    dir.row(f) << std::cos(t), std::sin(t), 0;
+  }
+  const CrossField field = field_from_directions(mesh, dir);
+  ParamOptions o;
+  o.edge_length = 0.1;
+  o.repair = false;
+  ParamStats rounded, judged;
+  compute_parametrization(mesh, field, o, {}, &rounded);
+  ASSERT_GT(rounded.flipped_other, 0) << "the test needs fold-overs to begin with";
+  EXPECT_EQ(rounded.branch_vertices_rounded, rounded.branch_vertices) << "no repair: one map";
+  o.repair = true;
+  o.branch_points_invalid = true;
+  const Parametrization p = compute_parametrization(mesh, field, o, {}, &judged);
+  EXPECT_EQ(judged.branch_vertices_rounded, rounded.branch_vertices);
+  EXPECT_LE(judged.flipped_other + judged.branch_vertices, rounded.flipped_other + rounded.branch_vertices);
+  // The sidecar's count is the written map's.
+  const VertexWindings w = vertex_windings(mesh, p.corner_uv, vertex_quarters(mesh, field.singularities), {}, true);
+  EXPECT_EQ(int(w.branch.size()), judged.branch_vertices);
+  EXPECT_EQ(w.boundary_branch, judged.branch_vertices_boundary);
+  EXPECT_EQ(w.unjudged, judged.winding_unjudged_vertices);
+  if (judged.repair_undone_for_branch_points) {
+    EXPECT_FALSE(judged.repair.accepted);
+    EXPECT_EQ(judged.flipped_other, rounded.flipped_other) << "undone: the rounded map";
+  }
 }
 
 TEST(MapValidity, SizesOfAnotherMeshAreAnInputError) {
