@@ -169,87 +169,87 @@ void Extractor::keep_unclosed_position(const std::vector<int>& cycle, const std:
   st_.unclosed_face_positions.push_back(c / double(cycle.size()));
 }
 
-QuadMesh Extractor::build_mesh() {
+Extractor::CopyGroups Extractor::group_copies(CopyMerger& merger) {
   const int n = int(gps_.size());
-  CopyMerger merger(gps_, slots_, merge_limits());
-  merge_copies(merger);
-  std::vector<int> group(n);
-  std::vector<std::vector<int>> members;
-  {
-    std::vector<int> group_of_root(n, -1);
-    for (int i = 0; i < n; ++i) {
-      const int root = merger.find(i);
-      if (group_of_root[root] < 0) {
-        group_of_root[root] = int(members.size());
-        members.emplace_back();
-      }
-      group[i] = group_of_root[root];
-      members[group[i]].push_back(i);
+  CopyGroups cg;
+  cg.group.resize(n);
+  std::vector<int> group_of_root(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int root = merger.find(i);
+    if (group_of_root[root] < 0) {
+      group_of_root[root] = int(cg.members.size());
+      cg.members.emplace_back();
     }
+    cg.group[i] = group_of_root[root];
+    cg.members[cg.group[i]].push_back(i);
   }
-  const int ng = int(members.size());
-  for (const auto& m : members) st_.merged_grid_points += int(m.size()) - 1;
+  const int ng = int(cg.members.size());
+  for (const auto& m : cg.members) st_.merged_grid_points += int(m.size()) - 1;
   // Group positions: the copy on the best-oriented sheet.
-  std::vector<int> rep(ng);
+  cg.rep.resize(ng);
   for (int G = 0; G < ng; ++G) {
-    int best = members[G][0];
-    for (int p : members[G])
+    int best = cg.members[G][0];
+    for (int p : cg.members[G])
       if (gps_[p].sign > gps_[best].sign) best = p;
-    rep[G] = best;
+    cg.rep[G] = best;
   }
+  cg.slots.resize(ng);
+  cg.slot_gindex.assign(slots_.size(), -1);
+  cg.merged.assign(ng, 0);
+  return cg;
+}
 
-  // Group slot lists in counter-clockwise order.
-  std::vector<std::vector<GSlot>> gsl(ng);
-  std::vector<int> slot_gindex(slots_.size(), -1);  // singleton groups: member slot -> index
-  std::vector<char> merged(ng, 0);
-  for (int G = 0; G < ng; ++G) {
-    const auto& mem = members[G];
-    if (mem.size() == 1) {
-      const GridPoint& g = gps_[mem[0]];
-      std::vector<GSlot> all;
-      for (int s = g.slot_begin; s < g.slot_end; ++s) {
-        const Slot& sl = slots_[s];
-        const bool internal = options_.merge_fold_copies && sl.zero && sl.target == mem[0];
-        all.push_back({s, sl.gap_after, sl.target < 0 && !internal, -1, -1});
-        if (internal) all.back().removed = true, all.back().slot = -1;
-      }
-      gsl[G] = all;
-      for (int i = 0; i < int(all.size()); ++i)
-        if (all[i].slot >= 0) slot_gindex[all[i].slot] = i;
-      join_parallel_slots(gsl[G], group, members, slot_gindex);
-      continue;
-    }
-    merged[G] = 1;
-    build_merged_slots(G, mem, group, rep, gsl[G]);
-    // Place the unified point at the copy nearest to the mean of its neighbours: the copies may
-    // lie on different sheets of the fold, some far from where the cancelled map puts the point.
-    if (!gsl[G].empty()) {
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const GSlot& gs : gsl[G]) mean += gps_[slots_[gs.slot].target].pos;
-      mean /= double(gsl[G].size());
-      double best = 1e300;
-      for (int p : mem) {
-        const double d = (gps_[p].pos - mean).squaredNorm();
-        if (d < best) best = d, rep[G] = p;
-      }
-    }
+void Extractor::list_single_point_slots(int G, CopyGroups& cg) {
+  const int p = cg.members[G][0];
+  const GridPoint& g = gps_[p];
+  std::vector<GSlot> all;
+  for (int s = g.slot_begin; s < g.slot_end; ++s) {
+    const Slot& sl = slots_[s];
+    const bool internal = options_.merge_fold_copies && sl.zero && sl.target == p;
+    all.push_back({s, sl.gap_after, sl.target < 0 && !internal, -1, -1});
+    if (internal) all.back().removed = true, all.back().slot = -1;
   }
-  // The slot of a group that a trace arriving at member slot t of member q corresponds to.
-  auto group_index_of = [&](int source_group, int t, int q) -> int {
-    if (t < 0) return -1;
-    const int G = group[q];
-    if (!merged[G]) return slot_gindex[t];
-    for (int i = 0; i < int(gsl[G].size()); ++i)
-      if (group[slots_[gsl[G][i].slot].target] == source_group) return i;
-    return -1;
-  };
-  // Targets and reciprocity.
+  cg.slots[G] = all;
+  for (int i = 0; i < int(all.size()); ++i)
+    if (all[i].slot >= 0) cg.slot_gindex[all[i].slot] = i;
+  join_parallel_slots(cg.slots[G], cg.group, cg.members, cg.slot_gindex);
+}
+
+void Extractor::list_unified_slots(int G, CopyGroups& cg) {
+  const auto& mem = cg.members[G];
+  cg.merged[G] = 1;
+  build_merged_slots(G, mem, cg.group, cg.rep, cg.slots[G]);
+  // Place the unified point at the copy nearest to the mean of its neighbours: the copies may
+  // lie on different sheets of the fold, some far from where the cancelled map puts the point.
+  if (cg.slots[G].empty()) return;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const GSlot& gs : cg.slots[G]) mean += gps_[slots_[gs.slot].target].pos;
+  mean /= double(cg.slots[G].size());
+  double best = 1e300;
+  for (int p : mem) {
+    const double d = (gps_[p].pos - mean).squaredNorm();
+    if (d < best) best = d, cg.rep[G] = p;
+  }
+}
+
+int Extractor::group_slot_of_arrival(const CopyGroups& cg, int source_group, int t, int q) const {
+  if (t < 0) return -1;
+  const int G = cg.group[q];
+  if (!cg.merged[G]) return cg.slot_gindex[t];
+  for (int i = 0; i < int(cg.slots[G].size()); ++i)
+    if (cg.group[slots_[cg.slots[G][i].slot].target] == source_group) return i;
+  return -1;
+}
+
+void Extractor::match_reciprocal_slots(CopyGroups& cg) {
+  const int ng = int(cg.members.size());
+  auto& gsl = cg.slots;
   for (int G = 0; G < ng; ++G)
     for (auto& gs : gsl[G]) {
       if (gs.removed) continue;
       const Slot& sl = slots_[gs.slot];
-      gs.target_group = group[sl.target];
-      gs.target_index = group_index_of(G, sl.target_slot, sl.target);
+      gs.target_group = cg.group[sl.target];
+      gs.target_index = group_slot_of_arrival(cg, G, sl.target_slot, sl.target);
     }
   for (int G = 0; G < ng; ++G)
     for (int i = 0; i < int(gsl[G].size()); ++i) {
@@ -268,13 +268,18 @@ QuadMesh Extractor::build_mesh() {
         gs.removed = true;
         ++st_.unmatched_half_edges;
       }
+}
 
-  // Half-edge ids and the face permutation: next = clockwise neighbour of the arriving slot.
-  std::vector<int> offset(ng + 1, 0);
-  for (int G = 0; G < ng; ++G) offset[G + 1] = offset[G] + int(gsl[G].size());
-  const int nh = offset[ng];
-  std::vector<int> next(nh, -1);
-  std::vector<char> crosses_boundary(nh, 0), crosses_removed(nh, 0);
+Extractor::HalfEdges Extractor::link_half_edges(const CopyGroups& cg) const {
+  const int ng = int(cg.members.size());
+  const auto& gsl = cg.slots;
+  HalfEdges he;
+  he.offset.assign(ng + 1, 0);
+  for (int G = 0; G < ng; ++G) he.offset[G + 1] = he.offset[G] + int(gsl[G].size());
+  const int nh = he.offset[ng];
+  he.next.assign(nh, -1);
+  he.crosses_boundary.assign(nh, 0);
+  he.crosses_removed.assign(nh, 0);
   for (int G = 0; G < ng; ++G)
     for (int i = 0; i < int(gsl[G].size()); ++i) {
       const GSlot& gs = gsl[G][i];
@@ -289,32 +294,37 @@ QuadMesh Extractor::build_mesh() {
         if (!tl[j].removed) break;
         if (tl[j].slot >= 0) rem = true;  // a dead or unmatched direction, not a fold-internal one
       }
-      const int h = offset[G] + i;
-      next[h] = offset[gs.target_group] + j;
-      crosses_boundary[h] = gap;
-      crosses_removed[h] = rem;
+      const int h = he.offset[G] + i;
+      he.next[h] = he.offset[gs.target_group] + j;
+      he.crosses_boundary[h] = gap;
+      he.crosses_removed[h] = rem;
     }
-  std::vector<int> group_of_half(nh);
+  he.group_of_half.resize(nh);
   for (int G = 0; G < ng; ++G)
-    for (int i = offset[G]; i < offset[G + 1]; ++i) group_of_half[i] = G;
+    for (int i = he.offset[G]; i < he.offset[G + 1]; ++i) he.group_of_half[i] = G;
+  return he;
+}
 
+QuadMesh Extractor::emit_face_cycles(const CopyGroups& cg, const HalfEdges& he) {
+  const int ng = int(cg.members.size());
+  const int nh = he.offset[ng];
   QuadMesh out;
   std::vector<int> out_index(ng, -1);
   std::vector<Eigen::Vector3d> pos;
   std::vector<char> seen(nh, 0);
   for (int G = 0; G < ng; ++G)
-    for (int i = 0; i < int(gsl[G].size()); ++i) {
-      const int h0 = offset[G] + i;
-      if (gsl[G][i].removed || seen[h0]) continue;
+    for (int i = 0; i < int(cg.slots[G].size()); ++i) {
+      const int h0 = he.offset[G] + i;
+      if (cg.slots[G][i].removed || seen[h0]) continue;
       std::vector<int> cycle;
       bool boundary = false, missing = false;
       int h = h0;
       while (!seen[h]) {
         seen[h] = 1;
-        cycle.push_back(group_of_half[h]);
-        boundary |= crosses_boundary[h] != 0;
-        missing |= crosses_removed[h] != 0;
-        h = next[h];
+        cycle.push_back(he.group_of_half[h]);
+        boundary |= he.crosses_boundary[h] != 0;
+        missing |= he.crosses_removed[h] != 0;
+        h = he.next[h];
         if (h < 0) {
           missing = true;
           break;
@@ -322,7 +332,7 @@ QuadMesh Extractor::build_mesh() {
       }
       if (missing) {
         ++st_.missing_face_cycles;
-        keep_unclosed_position(cycle, rep);
+        keep_unclosed_position(cycle, cg.rep);
         continue;
       }
       if (boundary) {
@@ -335,14 +345,14 @@ QuadMesh Extractor::build_mesh() {
       }
       if (int(cycle.size()) > options_.max_face_size) {
         ++st_.oversized_cycles;
-        keep_unclosed_position(cycle, rep);
+        keep_unclosed_position(cycle, cg.rep);
         continue;
       }
       std::vector<int> face;
       for (int Gv : cycle) {
         if (out_index[Gv] < 0) {
           out_index[Gv] = int(pos.size());
-          pos.push_back(gps_[rep[Gv]].pos);
+          pos.push_back(gps_[cg.rep[Gv]].pos);
         }
         face.push_back(out_index[Gv]);
       }
@@ -351,6 +361,21 @@ QuadMesh Extractor::build_mesh() {
   out.vertices.resize(Eigen::Index(pos.size()), 3);
   for (size_t i = 0; i < pos.size(); ++i) out.vertices.row(Eigen::Index(i)) = pos[i].transpose();
   return out;
+}
+
+QuadMesh Extractor::build_mesh() {
+  CopyMerger merger(gps_, slots_, merge_limits());
+  merge_copies(merger);
+  CopyGroups cg = group_copies(merger);
+  // Group slot lists in counter-clockwise order.
+  for (int G = 0; G < int(cg.members.size()); ++G) {
+    if (cg.members[G].size() == 1) list_single_point_slots(G, cg);
+    else list_unified_slots(G, cg);
+  }
+  match_reciprocal_slots(cg);
+  // Half-edge ids and the face permutation: next = clockwise neighbour of the arriving slot.
+  const HalfEdges he = link_half_edges(cg);
+  return emit_face_cycles(cg, he);
 }
 
 }  // namespace lq::extract_detail

@@ -122,90 +122,108 @@ int Extractor::arrival_slot_in_fan(int q, int f, int a, int k, int& hq) const {
   return -1;
 }
 
-void Extractor::trace(int si) {
-  Slot& sl = slots_[si];
+Extractor::LineFrame Extractor::line_frame(const FaceRec& fr, P2 A, int d) {
+  LineFrame lf;
+  for (int k = 0; k < 3; ++k) {
+    const P2 w = rot(fr.uv[k] - A, -d);
+    lf.side[k] = sgn64(w.y);
+    lf.along[k] = double(w.x);
+    lf.perp[k] = double(w.y);
+  }
+  return lf;
+}
+
+double Extractor::LineFrame::edge_x(int k) const {
+  const int k1 = (k + 1) % 3;
+  return along[k] + (0.0 - perp[k]) * (along[k1] - along[k]) / (perp[k1] - perp[k]);
+}
+
+int Extractor::trace_step_limit() const {
   // A grid edge normally crosses a handful of triangles; the default bound only stops a trace
   // caught in a broken map from running through the whole mesh for every direction.
-  const int limit = options_.max_trace_steps > 0 ? options_.max_trace_steps
-                                                 : 1000 + int(20.0 * std::sqrt(double(faces_.size())));
-  int f = sl.face, d = sl.dir, entry = sl.entry, acc = 0;  // acc: chart rotation start -> f
-  int cur_sign = faces_[f].sgn;
-  P2 A = sl.start;  // the start point, carried along in the current chart
-  bool start = true;
+  return options_.max_trace_steps > 0 ? options_.max_trace_steps : 1000 + int(20.0 * std::sqrt(double(faces_.size())));
+}
+
+bool Extractor::arrive_in_face(Slot& sl, const TraceState& t, const LineFrame& lf) {
+  const P2 e = axis(t.d);
+  // The first candidates past the entry point; at the start the point one step ahead.
+  I64 m_lo = 1, m_hi = 1;
+  if (!t.start) {
+    double x_entry = 0;
+    if (t.entry >= 3) x_entry = lf.edge_x(t.entry - 3);
+    else if (t.entry >= 0) x_entry = lf.along[t.entry];
+    const I64 m0 = I64(std::floor(x_entry / double(kOne))) - 1;
+    m_lo = m0, m_hi = m0 + 3;
+  }
+  for (I64 m = m_lo; m <= m_hi; ++m) {
+    const P2 q{t.A.x + m * e.x, t.A.y + m * e.y};
+    if (!in_closed(t.f, q)) continue;
+    int where = kNone;
+    const int target = locate(t.f, q, where);
+    if (target < 0) {
+      ++st_.lost_grid_points;
+      return true;
+    }
+    int hq = 0;
+    const int ts = arrival_slot(target, t.f, mod4(t.d + 2), where, hq);
+    sl.target = target;
+    sl.target_slot = ts;
+    sl.zero = (m == 0);
+    sl.rot_to_start = mod4(sl.hr - t.acc - hq);
+    return true;
+  }
+  return false;
+}
+
+int Extractor::exit_element(const LineFrame& lf, int entry) {
+  int cand[6], nc = 0;
+  for (int k = 0; k < 3; ++k)
+    if (lf.side[k] == 0) cand[nc++] = vertex_code(k);
+  for (int k = 0; k < 3; ++k)
+    if (lf.side[k] * lf.side[(k + 1) % 3] < 0) cand[nc++] = edge_code(k);
+  int exit = kNone;
+  double best = -1e300;
+  for (int i = 0; i < nc; ++i) {
+    if (cand[i] == entry) continue;
+    const double x = cand[i] >= 3 ? lf.edge_x(cand[i] - 3) : lf.along[cand[i]];
+    if (x > best) best = x, exit = cand[i];
+  }
+  return exit;
+}
+
+bool Extractor::cross_edge(TraceState& t, int k) const {
+  const FaceRec& fr = faces_[t.f];
+  const int g = fr.opp[k];
+  if (g < 0) return false;  // ran into the boundary
+  const Tr& tr = fr.tr[k];
+  t.acc += tr.r;
+  t.A = tr(t.A);
+  t.d = mod4(t.d + tr.r);
+  const int gs = faces_[g].sgn;
+  if (gs != 0 && t.cur_sign != 0 && gs != t.cur_sign) t.d = mod4(t.d + 2);  // fold: keep going on the surface
+  if (gs != 0) t.cur_sign = gs;
+  t.entry = edge_code(fr.opp_k[k]);
+  t.f = g;
+  return true;
+}
+
+void Extractor::trace(int si) {
+  Slot& sl = slots_[si];
+  const int limit = trace_step_limit();
+  // acc: chart rotation start -> f; A: the start point, carried along in the current chart.
+  TraceState t{sl.face, sl.dir, sl.entry, 0, faces_[sl.face].sgn, sl.start, true};
   for (int step = 0; step < limit; ++step) {
-    const FaceRec& fr = faces_[f];
-    const P2 e = axis(d);
-    // Perpendicular (left of the direction) and along coordinates of the corners.
-    int side[3];
-    double along[3], perp[3];
-    for (int k = 0; k < 3; ++k) {
-      const P2 w = rot(fr.uv[k] - A, -d);
-      side[k] = sgn64(w.y);
-      along[k] = double(w.x);
-      perp[k] = double(w.y);
-    }
-    auto edge_x = [&](int k) {
-      const int k1 = (k + 1) % 3;
-      return along[k] + (0.0 - perp[k]) * (along[k1] - along[k]) / (perp[k1] - perp[k]);
-    };
-    // Next grid point on the line inside the closed face.
-    I64 m_lo = 1, m_hi = 1;
-    if (!start) {
-      double x_entry = 0;
-      if (entry >= 3) x_entry = edge_x(entry - 3);
-      else if (entry >= 0) x_entry = along[entry];
-      const I64 m0 = I64(std::floor(x_entry / double(kOne))) - 1;
-      m_lo = m0, m_hi = m0 + 3;
-    }
-    for (I64 m = m_lo; m <= m_hi; ++m) {
-      const P2 q{A.x + m * e.x, A.y + m * e.y};
-      if (!in_closed(f, q)) continue;
-      int where = kNone;
-      const int target = locate(f, q, where);
-      if (target < 0) {
-        ++st_.lost_grid_points;
-        return;
-      }
-      int hq = 0;
-      const int ts = arrival_slot(target, f, mod4(d + 2), where, hq);
-      sl.target = target;
-      sl.target_slot = ts;
-      sl.zero = (m == 0);
-      sl.rot_to_start = mod4(sl.hr - acc - hq);
-      return;
-    }
-    // Exit element: the boundary element of the line's intersection other than the entry.
-    int cand[6], nc = 0;
-    for (int k = 0; k < 3; ++k)
-      if (side[k] == 0) cand[nc++] = vertex_code(k);
-    for (int k = 0; k < 3; ++k)
-      if (side[k] * side[(k + 1) % 3] < 0) cand[nc++] = edge_code(k);
-    int exit = kNone;
-    double best = -1e300;
-    for (int i = 0; i < nc; ++i) {
-      if (cand[i] == entry) continue;
-      const double x = cand[i] >= 3 ? edge_x(cand[i] - 3) : along[cand[i]];
-      if (x > best) best = x, exit = cand[i];
-    }
+    const LineFrame lf = line_frame(faces_[t.f], t.A, t.d);
+    if (arrive_in_face(sl, t, lf)) return;
+    const int exit = exit_element(lf, t.entry);
     if (exit == kNone) return;  // touches the face in a single point: lost
-    start = false;
+    t.start = false;
     if (exit >= 3) {
-      const int k = exit - 3;
-      const int g = fr.opp[k];
-      if (g < 0) return;  // ran into the boundary
-      const Tr& t = fr.tr[k];
-      acc += t.r;
-      A = t(A);
-      d = mod4(d + t.r);
-      const int gs = faces_[g].sgn;
-      if (gs != 0 && cur_sign != 0 && gs != cur_sign) d = mod4(d + 2);  // fold: keep going on the surface
-      if (gs != 0) cur_sign = gs;
-      entry = edge_code(fr.opp_k[k]);
-      f = g;
+      if (!cross_edge(t, exit - 3)) return;
       continue;
     }
     // Through a vertex that is not a grid point: continue in the corner that holds the direction.
-    if (!pass_vertex(f, exit, A, d, acc, entry, cur_sign)) return;
+    if (!pass_vertex(t.f, exit, t.A, t.d, t.acc, t.entry, t.cur_sign)) return;
   }
 }
 

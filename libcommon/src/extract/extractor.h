@@ -161,6 +161,32 @@ class Extractor {
   // between): the nearest corner of the fan, either way round, whose slot points along it.
   int arrival_slot_in_fan(int q, int f, int a, int k, int& hq) const;
 
+  // Where a trace stands: face, direction in its chart, entry element, chart rotation from the
+  // start face, orientation of the last non-degenerate face, the start point in f's chart.
+  struct TraceState {
+    int f, d, entry, acc, cur_sign;
+    P2 A;
+    bool start;  // still in the start face
+  };
+  // The corners of a face relative to the traced line through A in direction d: which side
+  // (left +), and the coordinates along and perpendicular to it.
+  struct LineFrame {
+    int side[3];
+    double along[3], perp[3];
+    double edge_x(int k) const;  // where the line crosses local edge k, along it
+  };
+  static LineFrame line_frame(const FaceRec& fr, P2 A, int d);
+  int trace_step_limit() const;
+  // The next grid point on the line inside the closed face: records the arrival in sl (or counts
+  // a lost grid point). False if the line leaves the face first.
+  bool arrive_in_face(Slot& sl, const TraceState& t, const LineFrame& lf);
+  // The element through which the line leaves the face: the farthest along, other than the entry.
+  static int exit_element(const LineFrame& lf, int entry);
+  // Continue across local edge k into the neighbour (reversing the direction across a fold);
+  // false at the mesh boundary.
+  bool cross_edge(TraceState& t, int k) const;
+
+  // Step 3: follow the iso-line of slot si to the next grid point.
   void trace(int si);
 
   bool pass_vertex(int& f, int k, P2& A, int& d, int& acc, int& entry, int& cur_sign) const;
@@ -212,6 +238,40 @@ class Extractor {
 
   void keep_unclosed_position(const std::vector<int>& cycle, const std::vector<int>& rep);
 
+  // The sets of unified copies (groups) and the outgoing edges of each, built by build_mesh.
+  struct CopyGroups {
+    std::vector<int> group;                  // grid point -> group
+    std::vector<std::vector<int>> members;   // group -> grid points
+    std::vector<int> rep;                    // group -> the copy whose position the vertex takes
+    std::vector<std::vector<GSlot>> slots;   // group -> outgoing edges, counter-clockwise
+    std::vector<int> slot_gindex;            // single-point groups: member slot -> index in slots
+    std::vector<char> merged;                // the group unifies several copies
+  };
+  // The half-edges of all groups in one numbering, and the face permutation over them.
+  struct HalfEdges {
+    std::vector<int> offset;           // group -> its first half-edge (size: groups + 1)
+    std::vector<int> next;             // the next half-edge of the face cycle, -1 if none
+    std::vector<char> crosses_boundary, crosses_removed;  // the turn to next passed a gap / a removed edge
+    std::vector<int> group_of_half;
+  };
+
+  // The union-find sets of the merger as numbered groups, each with its best-oriented copy.
+  CopyGroups group_copies(CopyMerger& merger);
+  // The outgoing edges of a group of one grid point: its own slots (fold-internal and dead ones
+  // marked removed), neighbouring edges to one copy set joined.
+  void list_single_point_slots(int G, CopyGroups& cg);
+  // The outgoing edges of a group of several copies (build_merged_slots), and its position.
+  void list_unified_slots(int G, CopyGroups& cg);
+  // The slot of group(q) that a trace from source_group arriving at member slot t of q takes.
+  int group_slot_of_arrival(const CopyGroups& cg, int source_group, int t, int q) const;
+  // Each group edge's target slot; edges whose target does not point back are removed.
+  void match_reciprocal_slots(CopyGroups& cg);
+  // next = the clockwise neighbour of the arriving slot at the target group.
+  HalfEdges link_half_edges(const CopyGroups& cg) const;
+  // Follow the face permutation; closed cycles become faces, the others are counted.
+  QuadMesh emit_face_cycles(const CopyGroups& cg, const HalfEdges& he);
+
+  // Step 4: unify copies, one edge per neighbour, face cycles.
   QuadMesh build_mesh();
 };
 
