@@ -40,6 +40,7 @@ nlohmann::json extract_stats_json(const ExtractStats& s) {
           {"grid_unit_estimated", s.grid_unit_estimated},
           {"unmatched_half_edges", s.unmatched_half_edges},
           {"parallel_edges_joined", s.parallel_edges_joined},
+          {"unified_orders_changed", s.unified_orders_changed},
           {"missing_face_cycles", s.missing_face_cycles},
           {"oversized_cycles", s.oversized_cycles},
           {"unclosed_faces", unclosed},

@@ -374,7 +374,8 @@ QuadMesh Extractor::build_mesh() {
   }
   match_reciprocal_slots(cg);
   // Half-edge ids and the face permutation: next = clockwise neighbour of the arriving slot.
-  const HalfEdges he = link_half_edges(cg);
+  HalfEdges he = link_half_edges(cg);
+  choose_unified_orders(cg, he);
   return emit_face_cycles(cg, he);
 }
 

@@ -268,6 +268,20 @@ class Extractor {
   void match_reciprocal_slots(CopyGroups& cg);
   // next = the clockwise neighbour of the arriving slot at the target group.
   HalfEdges link_half_edges(const CopyGroups& cg) const;
+  // The angular order of a unified point's edges (build_merged_slots) is wrong where the copies
+  // sit off to one side of their neighbours or the neighbours lie on one side (cones rounded onto
+  // adjacent integer points): the face cycles through it then pinch several quads into one. So
+  // the other cyclic orders of such a point's edges are tried, and the first in which every face
+  // cycle through it closes as a quad of four distinct points is kept (a complete disk of quads;
+  // an order that closes only some of them could overlap faces elsewhere, so the angular order
+  // stays then).
+  void choose_unified_orders(const CopyGroups& cg, HalfEdges& he);
+  // A unified point without boundary gap or removed edge, of 3 to 6 edges.
+  bool order_is_free(const CopyGroups& cg, int G) const;
+  // Face cycles through group G that close after four distinct groups.
+  int quads_through(const CopyGroups& cg, const HalfEdges& he, int G) const;
+  // Turn the arrivals at G according to the cyclic order of its slots.
+  void apply_order(const CopyGroups& cg, HalfEdges& he, int G, const std::vector<int>& order) const;
   // Follow the face permutation; closed cycles become faces, the others are counted.
   QuadMesh emit_face_cycles(const CopyGroups& cg, const HalfEdges& he);
 

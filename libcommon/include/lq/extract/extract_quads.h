@@ -26,7 +26,9 @@
 //!    third one are copies as well (the map squashed the surface between them, e.g. around two
 //!    cones on one integer point), joined when at most max_copy_distance apart. Then keep one
 //!    outgoing edge per neighbour ordered by angle around the surface normal (around the centre of
-//!    the neighbours; two neighbouring edges of a grid point to one set of copies are one edge), and build faces by
+//!    the neighbours; two neighbouring edges of a grid point to one set of copies are one edge; where
+//!    that order pinches the face cycles through a set of copies, another cyclic order in which
+//!    they all close as quads is taken), and build faces by
 //!    turning at each grid point to the next edge clockwise of the arriving one (a face cycle that
 //!    crosses a boundary or a dead-end direction, or has more than max_face_size vertices, is not
 //!    emitted, it is counted and its position kept);
@@ -107,6 +109,9 @@ struct ExtractStats {
   int unmatched_half_edges = 0;     //!< traced edges whose reverse trace does not come back
   //! neighbouring edges of a grid point that end at one set of unified copies, taken as one edge
   int parallel_edges_joined = 0;
+  //! sets of unified copies whose edges were put in another cyclic order than their angles around
+  //! the surface normal, because it closes more face cycles through them as quads
+  int unified_orders_changed = 0;
   int missing_face_cycles = 0;      //!< face cycles left open (near holes/unaligned boundaries)
   int boundary_loops = 0;           //!< open cycles that follow a grid-aligned boundary
   int degenerate_cycles = 0;        //!< closed cycles of fewer than 3 edges (dropped)
