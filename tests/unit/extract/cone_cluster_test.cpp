@@ -1,0 +1,269 @@
+// Tests of lq::extract_quads where the rounding put cones onto one integer point or onto adjacent
+// ones: maps of boxes whose sides the map squashes, with known quad meshes.
+#include "lq/extract/extract_quads.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <vector>
+#include <array>
+#include <string>
+
+#include "lq/mesh/mesh_from_soup.h"
+#include "cube_sides.h"
+#include "test_meshes.h"
+
+namespace lq {
+namespace {
+
+// Topology of a polygon mesh, counted here independently of lq_metrics.
+struct Topo {
+  int V = 0, E = 0, F = 0, boundary_edges = 0, bad_edges = 0;
+  std::map<int, int> face_sizes;
+  int euler() const { return V - E + F; }
+};
+Topo topo(const QuadMesh& q) {
+  Topo t;
+  t.V = int(q.vertices.rows());
+  t.F = int(q.faces.size());
+  std::map<std::pair<int, int>, int> undirected, directed;
+  for (const auto& f : q.faces) {
+    ++t.face_sizes[int(f.size())];
+    for (size_t i = 0; i < f.size(); ++i) {
+      const int a = f[i], b = f[(i + 1) % f.size()];
+      ++undirected[std::minmax(a, b)];
+      ++directed[{a, b}];
+    }
+  }
+  t.E = int(undirected.size());
+  for (const auto& [e, n] : undirected) t.boundary_edges += n == 1, t.bad_edges += n > 2;
+  for (const auto& [e, n] : directed) t.bad_edges += n > 1;
+  return t;
+}
+
+Parametrization moved(const TriMesh& mesh, Parametrization P, const std::map<int, Eigen::Vector2d>& uv) {
+  for (auto f : mesh.faces()) {
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) {
+      auto it = uv.find(v.idx());
+      if (it != uv.end()) P.corner_uv(f.idx(), 2 * k) = it->second.x(), P.corner_uv(f.idx(), 2 * k + 1) = it->second.y();
+      ++k;
+    }
+  }
+  return P;
+}
+int flipped(const Parametrization& P) {
+  int n = 0;
+  for (Eigen::Index f = 0; f < P.corner_uv.rows(); ++f) {
+    const auto r = P.corner_uv.row(f);
+    n += (r(2) - r(0)) * (r(5) - r(1)) - (r(4) - r(0)) * (r(3) - r(1)) < 0;
+  }
+  return n;
+}
+
+struct Fan {
+  TriMesh mesh;
+  Parametrization P;
+  std::map<std::pair<int, int>, int> interior;  // (sector, a * 100 + b) -> vertex
+};
+// k sectors around a cone at the centre, each its own chart [0,K]^2 of r by r mesh squares; across
+// each ray the charts differ by a quarter turn (as in extract_quads_test.cpp's FanExtract).
+// interior holds the vertices off the rays.
+Fan make_fan(int k, int K, int r) {
+  std::map<std::array<int, 3>, int> index;
+  std::vector<Eigen::Vector3d> pts;
+  std::map<std::pair<int, int>, Eigen::Vector2d> uv_of;
+  Fan fan;
+  auto ray = [&](int j) { const double a = 2 * M_PI * j / k; return Eigen::Vector3d(std::cos(a), std::sin(a), 0); };
+  auto vertex = [&](int i, int a, int b) {
+    std::array<int, 3> key;
+    if (a == 0 && b == 0) key = {-1, 0, 0};
+    else if (b == 0) key = {(i % k), a, -1};
+    else if (a == 0) key = {((i + 1) % k), b, -1};
+    else key = {100 + i, a, b};
+    auto it = index.find(key);
+    int id;
+    if (it == index.end()) {
+      const double s = double(a) / r, t = double(b) / r;
+      const Eigen::Vector3d d = 1.3 * (ray(i) + ray(i + 1)).normalized();
+      pts.push_back(s * (1 - t) * ray(i) + s * t * d + (1 - s) * t * ray(i + 1));
+      id = index[key] = int(pts.size()) - 1;
+      if (a > 0 && b > 0) fan.interior[{i, a * 100 + b}] = id;
+    } else {
+      id = it->second;
+    }
+    uv_of[{id, i}] = Eigen::Vector2d(double(K) * a / r, double(K) * b / r);
+    return id;
+  };
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> sector_of;
+  for (int i = 0; i < k; ++i)
+    for (int a = 0; a < r; ++a)
+      for (int b = 0; b < r; ++b) {
+        const int v00 = vertex(i, a, b), v10 = vertex(i, a + 1, b), v11 = vertex(i, a + 1, b + 1), v01 = vertex(i, a, b + 1);
+        tris.push_back({v00, v10, v11});
+        tris.push_back({v00, v11, v01});
+        sector_of.push_back(i);
+        sector_of.push_back(i);
+      }
+  Eigen::MatrixX3d V(pts.size(), 3);
+  Eigen::MatrixX3i F(tris.size(), 3);
+  for (size_t i = 0; i < pts.size(); ++i) V.row(i) = pts[i].transpose();
+  for (size_t i = 0; i < tris.size(); ++i) F.row(i) << tris[i][0], tris[i][1], tris[i][2];
+  fan.mesh = mesh_from_soup(V, F);
+  fan.P.corner_uv.resize(Eigen::Index(fan.mesh.n_faces()), 6);
+  for (auto f : fan.mesh.faces()) {
+    int c = 0;
+    for (auto v : fan.mesh.fv_range(f)) {
+      const Eigen::Vector2d w = uv_of.at({v.idx(), sector_of[f.idx()]});
+      fan.P.corner_uv(f.idx(), 2 * c) = w.x(), fan.P.corner_uv(f.idx(), 2 * c + 1) = w.y();
+      ++c;
+    }
+  }
+  return fan;
+}
+
+// An 8 by 8 grid of the unit square mapped onto [0,4]^2: mesh vertices every half grid unit, the
+// even ones on integer points; the extraction is the 4 by 4 quad grid.
+Parametrization half_unit_grid(const TriMesh& mesh, int n) {
+  Parametrization P;
+  P.corner_uv.resize(Eigen::Index(mesh.n_faces()), 6);
+  for (auto f : mesh.faces()) {
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) {
+      const auto p = mesh.point(v);
+      P.corner_uv(f.idx(), 2 * k) = 0.5 * n * p[0], P.corner_uv(f.idx(), 2 * k + 1) = 0.5 * n * p[1];
+      ++k;
+    }
+  }
+  return P;
+}
+
+// The known answer of a fan of k sectors of K by K quads (make_fan): all quads, an open disk.
+void expect_fan_quads(const QuadMesh& q, const ExtractStats& st, int k, int K, const std::string& name) {
+  Topo t = topo(q);
+  EXPECT_EQ(t.face_sizes[4], k * K * K) << name;
+  EXPECT_EQ(t.F, k * K * K) << name;
+  EXPECT_EQ(t.boundary_edges, 2 * k * K) << name;
+  EXPECT_EQ(t.bad_edges, 0) << name;
+  EXPECT_EQ(t.euler(), 1) << name;
+  EXPECT_EQ(st.singular_vertices, 1) << name;
+}
+
+// The vertex of sector i of a fan at (a, b) mesh steps from the centre, moved to (u,v) in that
+// sector's chart.
+std::map<int, Eigen::Vector2d> fan_moves(const Fan& fan, const std::vector<std::array<int, 5>>& m) {
+  std::map<int, Eigen::Vector2d> out;
+  for (const auto& [i, a, b, u, v] : m) out[fan.interior.at({i, a * 100 + b})] = Eigen::Vector2d(u, v);
+  return out;
+}
+
+// Next to a valence-3 cone, two mesh vertices rounded onto one integer point of the cone's ray
+// (no triangle flips; four become zero-area): a trace arriving there passes corners of zero
+// angle, so neither its face nor the two next to it around the vertex own the reverse direction.
+// It finds its slot further round the fan; without that search the reverse edge is unmatched and
+// two quads open up.
+TEST(ConeCluster, TraceThroughZeroAreaCornersFindsItsSlotInTheFan) {
+  const int k = 3, K = 2;
+  const Fan fan = make_fan(k, K, 4);
+  const Parametrization P = moved(fan.mesh, fan.P, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 0, 1}}));
+  ASSERT_EQ(flipped(P), 0);
+  ExtractStats st;
+  const QuadMesh q = extract_quads(fan.mesh, P, {}, {}, &st);
+  EXPECT_GT(st.degenerate_faces, 0);
+  EXPECT_EQ(st.unmatched_half_edges, 0);
+  expect_fan_quads(q, st, k, K, "fan");
+
+  // The same on a flat grid: two half-unit vertices rounded onto the integer point (2,1).
+  const int n = 8;
+  const TriMesh grid = test::make_grid(n, n);
+  const auto at = [&](int i, int j) { return j * (n + 1) + i; };
+  const Parametrization G = moved(grid, half_unit_grid(grid, n), {{at(3, 2), {2, 1}}, {at(3, 3), {2, 1}}});
+  ASSERT_EQ(flipped(G), 0);
+  ExtractStats sg;
+  Topo t = topo(extract_quads(grid, G, {}, {}, &sg));
+  EXPECT_EQ(sg.unmatched_half_edges, 0);
+  EXPECT_EQ(t.face_sizes[4], 16);
+  EXPECT_EQ(t.F, 16);
+  EXPECT_EQ(t.V, 25);
+  EXPECT_EQ(t.boundary_edges, 16);
+  EXPECT_EQ(t.bad_edges, 0);
+}
+
+// Next to a valence-3 cone, one vertex rounded onto the cone's ray and its neighbour onto the
+// diagonal point (1,1) (one triangle flips): two grid points then reach one ray of a third one at
+// the same (u,v), copies of one point that no trace of zero length joins. Joined as a shared
+// arrival, the fan comes out whole; without the join two quads open up.
+TEST(ConeCluster, GridPointsWhoseTracesEndInOneSlotAreJoinedAsCopies) {
+  const int k = 3, K = 2;
+  const Fan fan = make_fan(k, K, 4);
+  const Parametrization P = moved(fan.mesh, fan.P, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 1, 1}}));
+  ASSERT_EQ(flipped(P), 1);
+  ExtractStats st;
+  const QuadMesh q = extract_quads(fan.mesh, P, {}, {}, &st);
+  EXPECT_EQ(st.shared_arrival_joins, 1);
+  EXPECT_EQ(st.rejected_far_joins, 0);
+  expect_fan_quads(q, st, k, K, "fan");
+  // The same join on the other sectors (the cone's charts differ by quarter turns).
+  for (int i = 1; i < k; ++i) {
+    const Parametrization Pi = moved(fan.mesh, fan.P, fan_moves(fan, {{i, 1, 1, 0, 1}, {i, 1, 2, 1, 1}}));
+    ExtractStats si;
+    const QuadMesh qi = extract_quads(fan.mesh, Pi, {}, {}, &si);
+    EXPECT_EQ(si.shared_arrival_joins, 1) << "sector " << i;
+    expect_fan_quads(qi, si, k, K, "sector " + std::to_string(i));
+  }
+}
+
+// The shared-arrival join is guarded by the copy distance: the two copies lie within s (they are
+// one point the map squashed), and with a bound below their distance the join is refused and
+// counted, so the guard is what decides.
+TEST(ConeCluster, SharedArrivalJoinsOnlyCopiesWithinTheCopyDistance) {
+  const int k = 3, K = 2;
+  const Fan fan = make_fan(k, K, 4);
+  const Parametrization P = moved(fan.mesh, fan.P, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 1, 1}}));
+  ExtractStats st;
+  extract_quads(fan.mesh, P, {}, {}, &st);
+  ASSERT_EQ(st.shared_arrival_joins, 1);
+  EXPECT_GT(st.max_copy_distance_found, 0.0);
+  EXPECT_LE(st.max_copy_distance_found, st.grid_unit);
+  ExtractOptions tight;
+  tight.max_copy_distance = 0.5 * st.max_copy_distance_found / st.grid_unit;
+  ExtractStats sr;
+  const QuadMesh q = extract_quads(fan.mesh, P, tight, {}, &sr);
+  EXPECT_EQ(sr.shared_arrival_joins, 0);
+  EXPECT_GE(sr.rejected_far_joins, 1);
+  EXPECT_LT(topo(q).face_sizes[4], k * K * K);
+}
+
+// Two mesh vertices rounded onto the integer point (2,1) of a flat grid, the first of them (the
+// copy whose position the angles are taken around) placed 1.5 grid units off to the side in 3-D:
+// the angles of the unified point's four edges around it come out in the wrong cyclic order and
+// pinch three quads into one cycle. The order that closes all four quads is taken instead.
+TEST(ConeCluster, UnifiedPointOffToOneSideGetsTheOrderThatClosesItsQuads) {
+  const int n = 8;
+  const auto at = [&](int i, int j) { return j * (n + 1) + i; };
+  for (const double offset : {0.0, -0.375}) {
+    TriMesh mesh = test::make_grid(n, n);
+    const Parametrization P = moved(mesh, half_unit_grid(mesh, n), {{at(3, 2), {2, 1}}, {at(3, 3), {2, 1}}});
+    auto p = mesh.point(VertexHandle(at(3, 2)));
+    p[0] += offset;
+    mesh.set_point(VertexHandle(at(3, 2)), p);
+    ExtractStats st;
+    Topo t = topo(extract_quads(mesh, P, {}, {}, &st));
+    const std::string name = "offset " + std::to_string(offset);
+    EXPECT_EQ(st.merged_grid_points, 2) << name;
+    EXPECT_EQ(st.unified_orders_changed, offset == 0.0 ? 0 : 1) << name;
+    EXPECT_EQ(t.face_sizes[4], 16) << name;
+    EXPECT_EQ(t.F, 16) << name;
+    EXPECT_EQ(t.V, 25) << name;
+    EXPECT_EQ(t.boundary_edges, 16) << name;
+    EXPECT_EQ(t.bad_edges, 0) << name;
+  }
+}
+
+}  // namespace
+}  // namespace lq
