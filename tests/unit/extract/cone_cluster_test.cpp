@@ -1,20 +1,19 @@
-// Tests of lq::extract_quads where the rounding put cones onto one integer point or onto adjacent
-// ones: maps of boxes whose sides the map squashes, with known quad meshes.
+// Tests of lq::extract_quads where the rounding put mesh vertices next to a cone (or on a flat
+// grid) onto one integer point or onto neighbouring ones, leaving zero-area and flipped triangles
+// there: the map's image is unchanged, so the known answer is the quad grid of the unperturbed map.
 #include "lq/extract/extract_quads.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include <cmath>
-#include <functional>
-#include <map>
-#include <vector>
 #include <array>
+#include <cmath>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "lq/mesh/mesh_from_soup.h"
-#include "cube_sides.h"
 #include "test_meshes.h"
 
 namespace lq {
@@ -237,6 +236,31 @@ TEST(ConeCluster, SharedArrivalJoinsOnlyCopiesWithinTheCopyDistance) {
   EXPECT_EQ(sr.shared_arrival_joins, 0);
   EXPECT_GE(sr.rejected_far_joins, 1);
   EXPECT_LT(topo(q).face_sizes[4], k * K * K);
+}
+
+// A vertex next to a valence-3 cone rounded two grid units out (two triangles flip), and near a
+// valence-6 cone two vertices rounded onto neighbouring integer points (one flips): the fold
+// copies that get unified leave a grid point with two neighbouring edges to the one unified
+// point, which bound no surface (the quad between them collapsed). They are one edge; kept as
+// two, the face cycle there does not close and the fan loses a quad.
+TEST(ConeCluster, TwoEdgesOfAPointToOneCopySetAreOneEdge) {
+  struct Case {
+    int k;
+    std::vector<std::array<int, 5>> moves;
+    int flips;
+  };
+  for (const Case& c : {Case{3, {{2, 2, 1, 1, 2}}, 2}, Case{6, {{1, 2, 3, 0, 1}, {1, 1, 2, 1, 1}}, 1}}) {
+    const int K = 2;
+    const Fan fan = make_fan(c.k, K, 4);
+    const Parametrization P = moved(fan.mesh, fan.P, fan_moves(fan, c.moves));
+    const std::string name = "k=" + std::to_string(c.k);
+    ASSERT_EQ(flipped(P), c.flips) << name;
+    ExtractStats st;
+    const QuadMesh q = extract_quads(fan.mesh, P, {}, {}, &st);
+    EXPECT_EQ(st.parallel_edges_joined, 1) << name;
+    EXPECT_GT(st.merged_grid_points, 0) << name;
+    expect_fan_quads(q, st, c.k, K, name);
+  }
 }
 
 // Two mesh vertices rounded onto the integer point (2,1) of a flat grid, the first of them (the
