@@ -141,6 +141,126 @@ bool disk_meets_an_edge(const double p[3][2], const double d2[3], double r2) {
   return false;
 }
 
+
+// Load the faces of one chart into the flat arrays of w (barycenter, radius around it, area,
+// normal, corners, reliability) and stamp where each face went; returns the largest radius.
+double load_chart(Worker& w, const GeodesicBallMesh::Data& d, const std::vector<ChartFace>& faces,
+                  const std::vector<double>& n3) {
+  if (++w.stamp == 0) {
+    std::fill(w.where_stamp.begin(), w.where_stamp.end(), 0u);
+    w.stamp = 1;
+  }
+  ChartArrays& a = w.a;
+  a.clear();
+  for (const ChartFace& cf : faces) {
+    const double gx = (cf.u[0][0] + cf.u[1][0] + cf.u[2][0]) / 3.0;
+    const double gy = (cf.u[0][1] + cf.u[1][1] + cf.u[2][1]) / 3.0;
+    double rho = 0;
+    for (int k = 0; k < 3; ++k)
+      rho = std::max(rho, front::sq(cf.u[k][0] - gx) + front::sq(cf.u[k][1] - gy));
+    rho = std::sqrt(rho);
+    w.where[cf.local] = static_cast<int>(a.ux.size());
+    w.where_stamp[cf.local] = w.stamp;
+    a.ux.push_back(gx);
+    a.uy.push_back(gy);
+    a.rho.push_back(rho);
+    a.area.push_back(d.hot[cf.local].degenerate ? 0.0 : d.cold[cf.local].area);
+    const double* n = &n3[3 * static_cast<size_t>(cf.local)];
+    a.nx.push_back(n[0]);
+    a.ny.push_back(n[1]);
+    a.nz.push_back(n[2]);
+    for (int k = 0; k < 3; ++k) {
+      a.corners.push_back(cf.u[k][0]);
+      a.corners.push_back(cf.u[k][1]);
+    }
+    a.unreliable.push_back(unreliable_face(d, cf));
+  }
+  double rho_max = 0;
+  for (double x : a.rho) rho_max = std::max(rho_max, x);
+  return rho_max;
+}
+
+// The area of chart face i inside the disk of radius r around (cx, cy), at squared distance D2
+// of its barycenter, scaled to the face's true area. False when the face does not count (outside
+// the disk, or collapsed in the chart).
+bool area_in_disk(const ChartArrays& a, int i, double cx, double cy, double r, double D2,
+                  double& area) {
+  const double rho = a.rho[i], r2 = r * r;
+  area = a.area[i];
+  if (rho <= r && D2 <= (r - rho) * (r - rho)) return true;  // the whole face is inside
+  // Near the rim: clip the chart triangle by the disk, scale to the true area.
+  const double* u = &a.corners[6 * static_cast<size_t>(i)];
+  double p[3][2], d2[3];
+  int n_in = 0;
+  for (int k = 0; k < 3; ++k) {
+    p[k][0] = u[2 * k] - cx;
+    p[k][1] = u[2 * k + 1] - cy;
+    d2[k] = p[k][0] * p[k][0] + p[k][1] * p[k][1];
+    n_in += d2[k] <= r2;
+  }
+  // No corner inside: the disk reaches the face only if it crosses an edge or lies inside the
+  // face (which needs an inradius >= r, so rho > r).
+  if (n_in == 0 && rho <= r && !disk_meets_an_edge(p, d2, r2)) return false;
+  if (n_in == 3) return true;
+  const double signed2 = front::cross2(p[1][0] - p[0][0], p[1][1] - p[0][1], p[2][0] - p[0][0],
+                                       p[2][1] - p[0][1]);
+  const double chart_area = 0.5 * std::abs(signed2);
+  if (!(chart_area > 1e-12 * area)) return false;  // collapsed in the chart: no shape
+  double inside;
+  if (!(signed2 > 0 && n_in > 0 && rim_clip_area(p, d2, n_in, r2, inside))) {
+    const double o[2] = {0, 0};
+    inside = triangle_disk_area(p[0], p[1], p[2], o, r);
+  }
+  area *= std::min(1.0, inside / chart_area);
+  return area > 0;
+}
+
+// The Gaussian sum of one member over the chart faces near its disk (through the grid).
+struct MemberSum {
+  double x = 0, y = 0, z = 0;
+  int count = 0;
+  bool unreliable = false;  // the disk reaches a tear or a boundary of the chart
+};
+
+MemberSum member_sum(const ChartArrays& a, const ChartGrid& grid, double rho_max, int im,
+                     double r, double sigma) {
+  const double cx = a.ux[im], cy = a.uy[im];
+  const double inv = -0.5 / (sigma * sigma);
+  MemberSum s;
+  const double reach = r + rho_max;
+  const int c0 = grid.col(cx - reach), c1 = grid.col(cx + reach);
+  const int r0 = grid.row(cy - reach), r1 = grid.row(cy + reach);
+  const double cell = 1.0 / grid.inv_cell;
+  for (int row = r0; row <= r1; ++row) {
+    // The columns of this row that the disk of radius `reach` can reach.
+    const double ylo = grid.y0 + row * cell, yhi = ylo + cell;
+    const double dy = cy < ylo ? ylo - cy : cy > yhi ? cy - yhi : 0.0;
+    const double half = std::sqrt(std::max(0.0, reach * reach - dy * dy));
+    const int ca = std::max(c0, grid.col(cx - half)), cb = std::min(c1, grid.col(cx + half));
+    for (int slot = grid.start[row * grid.nx + ca]; slot < grid.start[row * grid.nx + cb + 1];
+         ++slot) {
+      const int i = grid.order[slot];
+      const double dx = a.ux[i] - cx, dy = a.uy[i] - cy;
+      const double D2 = dx * dx + dy * dy;
+      const double rho = a.rho[i];
+      if (D2 > (r + rho) * (r + rho)) continue;
+      if (a.unreliable[i]) {
+        s.unreliable = true;
+        return s;
+      }
+      if (a.area[i] == 0) continue;
+      double area;
+      if (!area_in_disk(a, i, cx, cy, r, D2, area)) continue;
+      const double wgt = exp_nonpositive(D2 * inv) * area;
+      s.x += wgt * a.nx[i];
+      s.y += wgt * a.ny[i];
+      s.z += wgt * a.nz[i];
+      ++s.count;
+    }
+  }
+  return s;
+}
+
 }  // namespace
 
 bool charts_pay(const Eigen::VectorXd& area, const Eigen::VectorXd& sigma, double radius_factor) {
@@ -197,118 +317,24 @@ GaussianSums clustered_gaussian_sums(const TriMesh& mesh, const Eigen::MatrixX3d
     double r_max = 0;
     for (int i = 0; i < n_mem; ++i) r_max = std::max(r_max, radius[mem[i]]);
     const std::vector<ChartFace>& faces = w.chart.compute(order[mem[0]], r_max + clusters.reach[c]);
-    if (++w.stamp == 0) {
-      std::fill(w.where_stamp.begin(), w.where_stamp.end(), 0u);
-      w.stamp = 1;
-    }
-    ChartArrays& a = w.a;
-    a.clear();
-    for (const ChartFace& cf : faces) {
-      const double gx = (cf.u[0][0] + cf.u[1][0] + cf.u[2][0]) / 3.0;
-      const double gy = (cf.u[0][1] + cf.u[1][1] + cf.u[2][1]) / 3.0;
-      double rho = 0;
-      for (int k = 0; k < 3; ++k)
-        rho = std::max(rho, front::sq(cf.u[k][0] - gx) + front::sq(cf.u[k][1] - gy));
-      rho = std::sqrt(rho);
-      w.where[cf.local] = static_cast<int>(a.ux.size());
-      w.where_stamp[cf.local] = w.stamp;
-      a.ux.push_back(gx);
-      a.uy.push_back(gy);
-      a.rho.push_back(rho);
-      a.area.push_back(d.hot[cf.local].degenerate ? 0.0 : d.cold[cf.local].area);
-      const double* n = &n3[3 * static_cast<size_t>(cf.local)];
-      a.nx.push_back(n[0]);
-      a.ny.push_back(n[1]);
-      a.nz.push_back(n[2]);
-      for (int k = 0; k < 3; ++k) {
-        a.corners.push_back(cf.u[k][0]);
-        a.corners.push_back(cf.u[k][1]);
-      }
-      a.unreliable.push_back(unreliable_face(d, cf));
-    }
-    double rho_max = 0;
-    for (double x : a.rho) rho_max = std::max(rho_max, x);
-    w.grid.build(a, 0.25 * r_max);
-    const ChartGrid& grid = w.grid;
+    const double rho_max = load_chart(w, d, faces, n3);
+    w.grid.build(w.a, 0.25 * r_max);
     for (int mi = 0; mi < n_mem; ++mi) {
       const int m = mem[mi];
       if (w.where_stamp[m] != w.stamp) {
         exact_member(w, m);
         continue;
       }
-      const int im = w.where[m];
-      const double cx = a.ux[im], cy = a.uy[im];
-      const double r = radius[m], r2 = r * r, inv = -0.5 / (sig[m] * sig[m]);
-      double x = 0, y = 0, z = 0;
-      int count = 0;
-      const double reach = r + rho_max;
-      const int c0 = grid.col(cx - reach), c1 = grid.col(cx + reach);
-      const int r0 = grid.row(cy - reach), r1 = grid.row(cy + reach);
-      bool unreliable = false;
-      const double cell = 1.0 / grid.inv_cell;
-      for (int row = r0; row <= r1 && !unreliable; ++row) {
-        // The columns of this row that the disk of radius `reach` can reach.
-        const double ylo = grid.y0 + row * cell, yhi = ylo + cell;
-        const double dy = cy < ylo ? ylo - cy : cy > yhi ? cy - yhi : 0.0;
-        const double half = std::sqrt(std::max(0.0, reach * reach - dy * dy));
-        const int ca = std::max(c0, grid.col(cx - half)), cb = std::min(c1, grid.col(cx + half));
-        for (int slot = grid.start[row * grid.nx + ca]; slot < grid.start[row * grid.nx + cb + 1];
-             ++slot) {
-          const int i = grid.order[slot];
-          const double dx = a.ux[i] - cx, dy = a.uy[i] - cy;
-          const double D2 = dx * dx + dy * dy;
-          const double rho = a.rho[i];
-          if (D2 > (r + rho) * (r + rho)) continue;
-          if (a.unreliable[i]) {
-            unreliable = true;
-            break;
-          }
-          if (a.area[i] == 0) continue;
-          double area = a.area[i];
-          if (!(rho <= r && D2 <= (r - rho) * (r - rho))) {
-            // Near the rim: clip the chart triangle by the disk, scale to the true area.
-            const double* u = &a.corners[6 * static_cast<size_t>(i)];
-            double p[3][2], d2[3];
-            int n_in = 0;
-            for (int k = 0; k < 3; ++k) {
-              p[k][0] = u[2 * k] - cx;
-              p[k][1] = u[2 * k + 1] - cy;
-              d2[k] = p[k][0] * p[k][0] + p[k][1] * p[k][1];
-              n_in += d2[k] <= r2;
-            }
-            // No corner inside: the disk reaches the face only if it crosses an edge or lies
-            // inside the face (which needs an inradius >= r, so rho > r).
-            if (n_in == 0 && rho <= r && !disk_meets_an_edge(p, d2, r2)) continue;
-            if (n_in < 3) {
-              const double signed2 = front::cross2(p[1][0] - p[0][0], p[1][1] - p[0][1],
-                                                   p[2][0] - p[0][0], p[2][1] - p[0][1]);
-              const double chart_area = 0.5 * std::abs(signed2);
-              if (!(chart_area > 1e-12 * area)) continue;  // collapsed in the chart: no shape
-              double inside;
-              if (!(signed2 > 0 && n_in > 0 && rim_clip_area(p, d2, n_in, r2, inside))) {
-                const double o[2] = {0, 0};
-                inside = triangle_disk_area(p[0], p[1], p[2], o, r);
-              }
-              area *= std::min(1.0, inside / chart_area);
-              if (!(area > 0)) continue;
-            }
-          }
-          const double wgt = exp_nonpositive(D2 * inv) * area;
-          x += wgt * a.nx[i];
-          y += wgt * a.ny[i];
-          z += wgt * a.nz[i];
-          ++count;
-        }
-      }
-      if (unreliable) {  // this member's ball reaches a tear or a boundary of the chart
+      const MemberSum s = member_sum(w.a, w.grid, rho_max, w.where[m], radius[m], sig[m]);
+      if (s.unreliable) {  // this member's ball reaches a tear or a boundary of the chart
         exact_member(w, m);
         ++w.exact_members;
         continue;
       }
-      out[3 * m] = x;
-      out[3 * m + 1] = y;
-      out[3 * m + 2] = z;
-      ball_size[m] = count;
+      out[3 * m] = s.x;
+      out[3 * m + 1] = s.y;
+      out[3 * m + 2] = s.z;
+      ball_size[m] = s.count;
     }
   };
 
