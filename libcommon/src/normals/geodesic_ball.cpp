@@ -57,6 +57,108 @@ double linear_clip_area(const double* p, const double phi[3]) {
 using detail::rim_clip_area;
 using detail::theta_minus_sin;
 
+namespace {
+
+// The boundary of triangle ∩ disk (disk at the origin, radius² r2), walked edge by edge: the
+// corners inside and the crossings of the edges with the circle, in order, make a polygon; every
+// arc from an exit crossing to the next entry crossing adds one circular segment.
+struct DiskBoundaryWalk {
+  double r2;
+  double poly[9][2];
+  int n = 0;
+  double exit_pt[2] = {0, 0}, first_entry[2] = {0, 0};
+  bool pending_exit = false, have_first_entry = false, any_cross = false;
+  double segments = 0;
+
+  explicit DiskBoundaryWalk(double radius2) : r2(radius2) {}
+  void corner(const double* p) {
+    poly[n][0] = p[0];
+    poly[n][1] = p[1];
+    ++n;
+  }
+  void cross(double x, double y) {
+    poly[n][0] = x;
+    poly[n][1] = y;
+    ++n;
+    any_cross = true;
+  }
+  void enter(double x, double y) {
+    if (pending_exit) {
+      segments += theta_minus_sin(exit_pt[0], exit_pt[1], x, y, r2);
+      pending_exit = false;
+    } else if (!have_first_entry) {
+      first_entry[0] = x;
+      first_entry[1] = y;
+      have_first_entry = true;
+    }
+  }
+  void exit(double x, double y) {
+    exit_pt[0] = x;
+    exit_pt[1] = y;
+    pending_exit = true;
+  }
+  // Edge p -> q; d2p = |p|², in_p and in_q: whether p and q are inside the disk.
+  void edge(const double* p, const double* q, double d2p, bool in_p, bool in_q) {
+    if (in_p) {
+      corner(p);
+      if (in_q) return;  // the whole edge is inside
+    }
+    // |p + t (q - p)|² = r²: A t² + 2 B t + C = 0.
+    const double dx = q[0] - p[0], dy = q[1] - p[1];
+    const double A = dx * dx + dy * dy;
+    if (!(A > 0)) return;
+    const double B = p[0] * dx + p[1] * dy;
+    const double C = d2p - r2;
+    if (in_p != in_q) {  // one crossing: an exit if p is inside, else an entry
+      const double root = std::sqrt(std::max(0.0, B * B - A * C));
+      const double t = in_p ? (-B + root) / A : (-B - root) / A;
+      const double x = p[0] + t * dx, y = p[1] + t * dy;
+      cross(x, y);
+      if (in_p)
+        exit(x, y);
+      else
+        enter(x, y);
+      return;
+    }
+    // Both ends outside: two crossings when the nearest point of the edge is inside the disk.
+    if (!(B < 0 && B > -A)) return;
+    const double disc = B * B - A * C;
+    if (disc <= 0) return;
+    const double root = std::sqrt(disc);
+    const double t1 = (-B - root) / A, t2 = (-B + root) / A;
+    const double x1 = p[0] + t1 * dx, y1 = p[1] + t1 * dy;
+    cross(x1, y1);
+    enter(x1, y1);
+    const double x2 = p[0] + t2 * dx, y2 = p[1] + t2 * dy;
+    cross(x2, y2);
+    exit(x2, y2);
+  }
+  // The area of the region once every edge was walked (at least one crossing).
+  double area() {
+    if (pending_exit && have_first_entry)  // the arc that wraps around the start of the walk
+      segments += theta_minus_sin(exit_pt[0], exit_pt[1], first_entry[0], first_entry[1], r2);
+    double area2 = 0;
+    for (int k = 0; k < n; ++k) {
+      const int l = (k + 1) % n;
+      area2 += cross2(poly[k][0], poly[k][1], poly[l][0], poly[l][1]);
+    }
+    return 0.5 * area2 + 0.5 * r2 * segments;
+  }
+};
+
+// Is the origin inside the counter-clockwise triangle P?
+bool origin_inside(const double P[3][2]) {
+  bool inside = true;
+  for (int k = 0; k < 3; ++k) {
+    const double* p = P[k];
+    const double* q = P[(k + 1) % 3];
+    if (cross2(q[0] - p[0], q[1] - p[1], -p[0], -p[1]) < 0) inside = false;
+  }
+  return inside;
+}
+
+}  // namespace
+
 double triangle_disk_area(const double a[2], const double b[2], const double c[2],
                           const double center[2], double radius) {
   if (!(radius > 0)) return 0;
@@ -79,133 +181,68 @@ double triangle_disk_area(const double a[2], const double b[2], const double c[2
     double area;
     if (rim_clip_area(P, d2, n_in, r2, area)) return std::min(area, 0.5 * std::abs(signed2));
   }
-  // Walk the boundary of triangle ∩ disk: corners inside and the crossings of the edges with the
-  // circle, in order. The region is the polygon through them plus one circular segment for every
-  // arc from an exit crossing to the next entry crossing.
-  double poly[9][2];
-  int n = 0;
-  double exit_pt[2] = {0, 0}, first_entry[2] = {0, 0};
-  bool pending_exit = false, have_first_entry = false, any_cross = false;
-  double segments = 0;
-  auto enter = [&](double x, double y) {
-    if (pending_exit) {
-      segments += theta_minus_sin(exit_pt[0], exit_pt[1], x, y, r2);
-      pending_exit = false;
-    } else if (!have_first_entry) {
-      first_entry[0] = x;
-      first_entry[1] = y;
-      have_first_entry = true;
-    }
-  };
-  auto add = [&](double x, double y) {
-    poly[n][0] = x;
-    poly[n][1] = y;
-    ++n;
-    any_cross = true;
-  };
+  DiskBoundaryWalk walk(r2);
   for (int k = 0; k < 3; ++k) {
     const int l = k == 2 ? 0 : k + 1;
-    const double* p = P[k];
-    const double* q = P[l];
-    if (in[k]) {
-      poly[n][0] = p[0];
-      poly[n][1] = p[1];
-      ++n;
-      if (in[l]) continue;  // the whole edge is inside
-    }
-    // |p + t (q - p)|² = r²: A t² + 2 B t + C = 0.
-    const double dx = q[0] - p[0], dy = q[1] - p[1];
-    const double A = dx * dx + dy * dy;
-    if (!(A > 0)) continue;
-    const double B = p[0] * dx + p[1] * dy;
-    const double C = d2[k] - r2;
-    if (in[k] != in[l]) {  // one crossing: an exit if p is inside, else an entry
-      const double root = std::sqrt(std::max(0.0, B * B - A * C));
-      const double t = in[k] ? (-B + root) / A : (-B - root) / A;
-      const double x = p[0] + t * dx, y = p[1] + t * dy;
-      add(x, y);
-      if (in[k]) {
-        exit_pt[0] = x;
-        exit_pt[1] = y;
-        pending_exit = true;
-      } else {
-        enter(x, y);
-      }
-      continue;
-    }
-    // Both ends outside: two crossings when the nearest point of the edge is inside the disk.
-    if (!(B < 0 && B > -A)) continue;
-    const double disc = B * B - A * C;
-    if (disc <= 0) continue;
-    const double root = std::sqrt(disc);
-    const double t1 = (-B - root) / A, t2 = (-B + root) / A;
-    const double x1 = p[0] + t1 * dx, y1 = p[1] + t1 * dy;
-    add(x1, y1);
-    enter(x1, y1);
-    const double x2 = p[0] + t2 * dx, y2 = p[1] + t2 * dy;
-    add(x2, y2);
-    exit_pt[0] = x2;
-    exit_pt[1] = y2;
-    pending_exit = true;
+    walk.edge(P[k], P[l], d2[k], in[k], in[l]);
   }
-  if (!any_cross) {
+  if (!walk.any_cross) {
     if (in[0] || in[1] || in[2]) return 0.5 * std::abs(signed2);  // touching only: all inside
     // No corner inside and no crossing: the disk is inside the triangle or outside it.
-    bool inside = true;
-    for (int k = 0; k < 3; ++k) {
-      const double* p = P[k];
-      const double* q = P[(k + 1) % 3];
-      if (cross2(q[0] - p[0], q[1] - p[1], -p[0], -p[1]) < 0) inside = false;
-    }
-    return inside ? M_PI * r2 : 0.0;
+    return origin_inside(P) ? M_PI * r2 : 0.0;
   }
-  if (pending_exit && have_first_entry)  // the arc that wraps around the start of the walk
-    segments += theta_minus_sin(exit_pt[0], exit_pt[1], first_entry[0], first_entry[1], r2);
-  double area2 = 0;
-  for (int k = 0; k < n; ++k) {
-    const int l = (k + 1) % n;
-    area2 += cross2(poly[k][0], poly[k][1], poly[l][0], poly[l][1]);
-  }
-  return std::min(0.5 * area2 + 0.5 * r2 * segments, 0.5 * std::abs(signed2));
+  return std::min(walk.area(), 0.5 * std::abs(signed2));
 }
 
 using Data = GeodesicBallMesh::Data;
 
-GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh, int threads)
-    : data_(std::make_unique<Data>()) {
-  Data& d = *data_;
-  d.nf = static_cast<int>(mesh.n_faces());
-  d.nv = static_cast<int>(mesh.n_vertices());
-  threads = std::max(1, threads);
-  constexpr int kBlock = 1 << 14;
-  const int n_blocks = (d.nf + kBlock - 1) / kBlock;
-  // Every face on its own: blocks of faces in parallel, the same result for any thread count.
-  auto for_faces = [&](const std::function<void(int)>& body) {
-    parallel_tasks(n_blocks, threads, [&](int, int b) {
-      for (int f = b * kBlock; f < std::min(d.nf, (b + 1) * kBlock); ++f) body(f);
-    }, {}, {}, "");
-  };
-  // Original connectivity and barycenters.
-  std::vector<int> fv(3 * static_cast<size_t>(d.nf)), ff(3 * static_cast<size_t>(d.nf), -1);
-  std::vector<Eigen::Vector3d> bary(d.nf);
-  for_faces([&](int fi) {
+namespace {
+
+constexpr int kFaceBlock = 1 << 14;
+
+// Every face on its own: blocks of faces in parallel, the same result for any thread count.
+void for_face_blocks(int nf, int threads, const std::function<void(int)>& body) {
+  const int n_blocks = (nf + kFaceBlock - 1) / kFaceBlock;
+  parallel_tasks(n_blocks, threads, [&](int, int b) {
+    for (int f = b * kFaceBlock; f < std::min(nf, (b + 1) * kFaceBlock); ++f) body(f);
+  }, {}, {}, "");
+}
+
+// The input's connectivity in its own numbering: corners (fv), neighbours across the edges (ff,
+// -1 at the boundary) and barycenters, three per face.
+struct OriginalFaces {
+  std::vector<int> fv, ff;
+  std::vector<Eigen::Vector3d> bary;
+};
+
+OriginalFaces original_faces(const TriMesh& mesh, int nf, int threads) {
+  OriginalFaces o;
+  o.fv.resize(3 * static_cast<size_t>(nf));
+  o.ff.assign(3 * static_cast<size_t>(nf), -1);
+  o.bary.resize(nf);
+  for_face_blocks(nf, threads, [&](int fi) {
     const FaceHandle f(fi);
     int k = 0;
     // Corner k is the source of halfedge k; edge k = (corner k, corner k+1) is that halfedge.
     for (auto h : mesh.fh_range(f)) {
       if (k >= 3) throw InputError("face " + std::to_string(fi) + " is not a triangle");
-      fv[3 * fi + k] = mesh.from_vertex_handle(h).idx();
+      o.fv[3 * fi + k] = mesh.from_vertex_handle(h).idx();
       const auto opp = mesh.opposite_halfedge_handle(h);
-      ff[3 * fi + k] = mesh.is_boundary(opp) ? -1 : mesh.face_handle(opp).idx();
+      o.ff[3 * fi + k] = mesh.is_boundary(opp) ? -1 : mesh.face_handle(opp).idx();
       ++k;
     }
     if (k != 3) throw InputError("face " + std::to_string(fi) + " is not a triangle");
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int j = 0; j < 3; ++j) c += to_eigen(mesh.point(VertexHandle(fv[3 * fi + j])));
-    bary[fi] = c / 3.0;
+    for (int j = 0; j < 3; ++j) c += to_eigen(mesh.point(VertexHandle(o.fv[3 * fi + j])));
+    o.bary[fi] = c / 3.0;
   });
-  // Local order: Morton code of the barycenter (ties by original index: deterministic).
-  d.face_orig = morton_order(bary);
+  return o;
+}
+
+// Local order: faces by the Morton code of their barycenter (ties by original index:
+// deterministic), vertices in order of first use, unreferenced vertices last.
+void local_numbering(const OriginalFaces& o, Data& d) {
+  d.face_orig = morton_order(o.bary);
   d.face_local.resize(d.nf);
   for (int i = 0; i < d.nf; ++i) d.face_local[d.face_orig[i]] = i;
   d.vert_local.assign(d.nv, -1);
@@ -213,66 +250,67 @@ GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh, int threads)
   d.vert_orig.reserve(d.nv);
   for (int i = 0; i < d.nf; ++i)
     for (int k = 0; k < 3; ++k) {
-      const int v = fv[3 * d.face_orig[i] + k];
+      const int v = o.fv[3 * d.face_orig[i] + k];
       if (d.vert_local[v] < 0) {
         d.vert_local[v] = static_cast<int>(d.vert_orig.size());
         d.vert_orig.push_back(v);
       }
     }
-  for (int v = 0; v < d.nv; ++v)  // unreferenced vertices last
+  for (int v = 0; v < d.nv; ++v)
     if (d.vert_local[v] < 0) {
       d.vert_local[v] = static_cast<int>(d.vert_orig.size());
       d.vert_orig.push_back(v);
     }
+}
 
-  d.hot.resize(d.nf);
-  d.cold.resize(d.nf);
-  std::vector<double> longest(d.nf, 0.0);
-  for_faces([&](int i) {
-    const int fo = d.face_orig[i];
-    FaceHot& H = d.hot[i];
-    FaceCold& C = d.cold[i];
-    Eigen::Vector3d P[3];
-    for (int k = 0; k < 3; ++k) {
-      H.v[k] = d.vert_local[fv[3 * fo + k]];
-      const int nb = ff[3 * fo + k];
-      C.nb[k] = nb < 0 ? -1 : d.face_local[nb];
-      P[k] = to_eigen(mesh.point(VertexHandle(fv[3 * fo + k])));
-    }
-    double lmax = 0;
-    for (int k = 0; k < 3; ++k) {
-      H.elen[k] = (P[(k + 1) % 3] - P[k]).norm();
-      C.cd[k] = (P[k] - bary[fo]).norm();
-      lmax = std::max(lmax, H.elen[k]);
-    }
-    longest[i] = lmax;
-    const Eigen::Vector3d e1 = P[1] - P[0], e2 = P[2] - P[0];
-    const Eigen::Vector3d n = e1.cross(e2);
-    const double nn = n.norm();
-    C.area = 0.5 * nn;
-    std::fill(C.p, C.p + 6, 0.0);
-    std::fill(H.ak, H.ak + 3, 0.0);
-    std::fill(H.hk, H.hk + 3, 0.0);
-    std::fill(H.inv2L, H.inv2L + 3, 0.0);
-    // A face too thin for a stable unfolding propagates through its edges only.
-    H.degenerate = !(nn > 1e-12 * lmax * lmax) || !(H.elen[0] > 0);
-    if (H.degenerate) return;
-    const Eigen::Vector3d ex = e1 / H.elen[0];
-    const Eigen::Vector3d ey = (n / nn).cross(ex);
-    C.p[2] = H.elen[0];
-    C.p[4] = e2.dot(ex);
-    C.p[5] = e2.dot(ey);
-    for (int k = 0; k < 3; ++k) {
-      const int i1 = (k + 1) % 3, i2 = (k + 2) % 3;
-      const double L = H.elen[i1];  // edge (k+1, k+2)
-      const double ux = (C.p[2 * i2] - C.p[2 * i1]) / L, uy = (C.p[2 * i2 + 1] - C.p[2 * i1 + 1]) / L;
-      const double qx = C.p[2 * k] - C.p[2 * i1], qy = C.p[2 * k + 1] - C.p[2 * i1 + 1];
-      H.ak[k] = qx * ux + qy * uy;
-      H.hk[k] = std::abs(cross2(ux, uy, qx, qy));
-      H.inv2L[k] = 0.5 / L;
-    }
-  });
-  for (int i = 0; i < d.nf; ++i) d.max_edge = std::max(d.max_edge, longest[i]);
+// The hot and cold arrays of local face i; returns its longest edge.
+double face_arrays(const TriMesh& mesh, const OriginalFaces& o, Data& d, int i) {
+  const int fo = d.face_orig[i];
+  FaceHot& H = d.hot[i];
+  FaceCold& C = d.cold[i];
+  Eigen::Vector3d P[3];
+  for (int k = 0; k < 3; ++k) {
+    H.v[k] = d.vert_local[o.fv[3 * fo + k]];
+    const int nb = o.ff[3 * fo + k];
+    C.nb[k] = nb < 0 ? -1 : d.face_local[nb];
+    P[k] = to_eigen(mesh.point(VertexHandle(o.fv[3 * fo + k])));
+  }
+  double lmax = 0;
+  for (int k = 0; k < 3; ++k) {
+    H.elen[k] = (P[(k + 1) % 3] - P[k]).norm();
+    C.cd[k] = (P[k] - o.bary[fo]).norm();
+    lmax = std::max(lmax, H.elen[k]);
+  }
+  const Eigen::Vector3d e1 = P[1] - P[0], e2 = P[2] - P[0];
+  const Eigen::Vector3d n = e1.cross(e2);
+  const double nn = n.norm();
+  C.area = 0.5 * nn;
+  std::fill(C.p, C.p + 6, 0.0);
+  std::fill(H.ak, H.ak + 3, 0.0);
+  std::fill(H.hk, H.hk + 3, 0.0);
+  std::fill(H.inv2L, H.inv2L + 3, 0.0);
+  // A face too thin for a stable unfolding propagates through its edges only.
+  H.degenerate = !(nn > 1e-12 * lmax * lmax) || !(H.elen[0] > 0);
+  if (H.degenerate) return lmax;
+  const Eigen::Vector3d ex = e1 / H.elen[0];
+  const Eigen::Vector3d ey = (n / nn).cross(ex);
+  C.p[2] = H.elen[0];
+  C.p[4] = e2.dot(ex);
+  C.p[5] = e2.dot(ey);
+  for (int k = 0; k < 3; ++k) {
+    const int i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+    const double L = H.elen[i1];  // edge (k+1, k+2)
+    const double ux = (C.p[2 * i2] - C.p[2 * i1]) / L, uy = (C.p[2 * i2 + 1] - C.p[2 * i1 + 1]) / L;
+    const double qx = C.p[2 * k] - C.p[2 * i1], qy = C.p[2 * k + 1] - C.p[2 * i1 + 1];
+    H.ak[k] = qx * ux + qy * uy;
+    H.hk[k] = std::abs(cross2(ux, uy, qx, qy));
+    H.inv2L[k] = 0.5 / L;
+  }
+  return lmax;
+}
+
+// CSR lists vertex -> 4 * face + corner (local numbering), faces in increasing order.
+void vertex_face_lists(Data& d) {
   std::vector<int> count(d.nv + 1, 0);
   for (int i = 0; i < d.nf; ++i)
     for (int k = 0; k < 3; ++k) ++count[d.hot[i].v[k] + 1];
@@ -282,6 +320,24 @@ GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh, int threads)
   std::vector<int> fill(d.vf_start.begin(), d.vf_start.end() - 1);
   for (int f = 0; f < d.nf; ++f)
     for (int k = 0; k < 3; ++k) d.vf[fill[d.hot[f].v[k]]++] = 4 * f + k;
+}
+
+}  // namespace
+
+GeodesicBallMesh::GeodesicBallMesh(const TriMesh& mesh, int threads)
+    : data_(std::make_unique<Data>()) {
+  Data& d = *data_;
+  d.nf = static_cast<int>(mesh.n_faces());
+  d.nv = static_cast<int>(mesh.n_vertices());
+  threads = std::max(1, threads);
+  const OriginalFaces o = original_faces(mesh, d.nf, threads);
+  local_numbering(o, d);
+  d.hot.resize(d.nf);
+  d.cold.resize(d.nf);
+  std::vector<double> longest(d.nf, 0.0);
+  for_face_blocks(d.nf, threads, [&](int i) { longest[i] = face_arrays(mesh, o, d, i); });
+  for (int i = 0; i < d.nf; ++i) d.max_edge = std::max(d.max_edge, longest[i]);
+  vertex_face_lists(d);
 }
 
 GeodesicBallMesh::~GeodesicBallMesh() = default;
