@@ -31,20 +31,12 @@ int count_boundary_loops(const TriMesh& mesh) {
   }
   return loops;
 }
-}  // namespace
 
-const char* to_string(FieldSolver solver) {
-  switch (solver) {
-    case FieldSolver::miq: return "miq";
-    case FieldSolver::smoothest: return "smoothest";
-  }
-  return "?";
-}
-
-CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filtered_normals,
-                               const FieldOptions& options, const Progress& progress,
-                               FieldStats* stats) {
-  const auto t_total = Clock::now();
+// Refuses what the field cannot use (InputError); returns the number of isolated vertices. The
+// curvature and index walks need one fan of faces per vertex; OpenMesh admits vertices with
+// several boundary fans (lq::formats::read_mesh refuses or splits them).
+int check_input(const TriMesh& mesh, const Eigen::MatrixX3d& filtered_normals,
+                const FieldOptions& options) {
   const int nf = static_cast<int>(mesh.n_faces());
   if (nf == 0) throw InputError("cross field: the mesh has no faces");
   if (filtered_normals.rows() != nf)
@@ -52,8 +44,6 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
                      " filtered normals for " + std::to_string(nf) + " faces");
   if (!(options.sigma >= 0) || !std::isfinite(options.sigma))
     throw InputError("cross field: sigma must be finite and >= 0");
-  // The curvature and index walks need one fan of faces per vertex; OpenMesh admits vertices with
-  // several boundary fans (lq::formats::read_mesh refuses or splits them).
   int isolated = 0;
   for (auto v : mesh.vertices()) {
     if (mesh.is_isolated(v)) {
@@ -66,33 +56,24 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
       throw InputError("cross field: vertex " + std::to_string(v.idx()) + " is non-manifold (" +
                        std::to_string(boundary_out) + " fans of faces)");
   }
-  FieldStats st;
-  CrossField field;
-  field.normals.resize(nf, 3);
+  return isolated;
+}
+
+Eigen::MatrixX3d unit_normals(const Eigen::MatrixX3d& filtered_normals) {
+  const int nf = static_cast<int>(filtered_normals.rows());
+  Eigen::MatrixX3d normals(nf, 3);
   for (int f = 0; f < nf; ++f) {
     const Eigen::Vector3d n = filtered_normals.row(f).transpose();
     const double len = n.norm();
     if (!std::isfinite(len) || len < 1e-12)
       throw InputError("cross field: filtered normal of face " + std::to_string(f) +
                        " is zero or not finite");
-    field.normals.row(f) = (n / len).transpose();
+    normals.row(f) = (n / len).transpose();
   }
+  return normals;
+}
 
-  report(progress, 0.0, "field: setup");
-  auto t = Clock::now();
-  field.reference = reference_directions(mesh, field.normals);
-  const Eigen::VectorXd kappa = transport_angles(mesh, field.normals, field.reference);
-  const Eigen::VectorXd weights = smoothness_weights(mesh, field.normals, options.weights);
-  st.seconds_setup = since(t);
-
-  t = Clock::now();
-  const double boundary_sigma = options.boundary_sigma >= 0 ? options.boundary_sigma : options.sigma;
-  const BoundaryTurning turning = boundary_turning(mesh, field.normals, boundary_sigma);
-  st.boundary_corners = turning.corners;
-  const AlignmentConstraints align = alignment_constraints(mesh, field.normals, field.reference, options.alignment,
-                                                           options.sigma, progress, &turning.edge_rotation);
-  field.constrained = align.constrained;
-  field.feature_edge = align.feature_edge;
+void record_alignment(const AlignmentConstraints& align, FieldStats& st) {
   st.boundary_faces = align.boundary_faces;
   st.feature_faces = align.feature_faces;
   st.curvature_faces = align.curvature_faces;
@@ -102,9 +83,12 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
   st.feature_spurs = align.spurs.spurs;
   st.feature_spur_edges = align.spurs.edges_dropped;
   st.feature_wedges_left = align.spurs.wedges_left;
-  st.seconds_alignment = since(t);
+}
 
-  t = Clock::now();
+// The angles and period jumps of the field by the chosen solver.
+void solve_angles(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen::VectorXd& weights,
+                  const AlignmentConstraints& align, const FieldOptions& options,
+                  const Progress& progress, CrossField& field, FieldStats& st) {
   switch (options.solver) {
     case FieldSolver::miq: {
       MiqFieldResult r = miq_field(mesh, kappa, weights, align.constrained, align.theta,
@@ -126,15 +110,16 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
       break;
     }
   }
-  st.seconds_solve = since(t);
+}
 
-  report(progress, 0.9, "field: singularities");
-  t = Clock::now();
-  const Eigen::VectorXd K = gaussian_curvature(mesh, field.normals, &turning.filtered);
+// The vertex indices of the field, after the cone spacing step when it is on (which may move the
+// field's angles and jumps).
+VertexIndices field_indices(const TriMesh& mesh, const Eigen::VectorXd& kappa,
+                            const Eigen::VectorXd& weights, const AlignmentConstraints& align,
+                            const BoundaryTurning& turning, const Eigen::VectorXd& K,
+                            const Progress& progress, CrossField& field, FieldStats& st) {
   VertexIndices idx = vertex_indices(mesh, field.normals, field.reference, field.theta, kappa,
                                      field.period_jump, K, &turning.filtered);
-  st.unit = options.edge_length > 0 ? options.edge_length : 2 * options.sigma;
-  st.spacing = options.cone_spacing * st.unit;
   if (st.spacing > 0) {
     report(progress, 0.92, "field: cone spacing");
     ConeSpacingOptions spacing;
@@ -148,6 +133,13 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
       idx = vertex_indices(mesh, field.normals, field.reference, field.theta, kappa, field.period_jump, K,
                            &turning.filtered);
   }
+  return idx;
+}
+
+// Energy, deviation, the singularities and their spacing figures.
+void record_singularities(const TriMesh& mesh, const Eigen::VectorXd& kappa,
+                          const Eigen::VectorXd& weights, const VertexIndices& idx,
+                          CrossField& field, FieldStats& st) {
   const Eigen::VectorXd gamma = field_deviation(mesh, field.theta, kappa, field.period_jump);
   for (auto e : mesh.edges()) {
     st.energy += weights[e.idx()] * gamma[e.idx()] * gamma[e.idx()];
@@ -170,6 +162,56 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
     st.cones_below_spacing = nd.below;
   }
   st.worst_index_deviation = idx.worst_deviation;
+}
+}  // namespace
+
+const char* to_string(FieldSolver solver) {
+  switch (solver) {
+    case FieldSolver::miq: return "miq";
+    case FieldSolver::smoothest: return "smoothest";
+  }
+  return "?";
+}
+
+CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filtered_normals,
+                               const FieldOptions& options, const Progress& progress,
+                               FieldStats* stats) {
+  const auto t_total = Clock::now();
+  const int isolated = check_input(mesh, filtered_normals, options);
+  const int nf = static_cast<int>(mesh.n_faces());
+  FieldStats st;
+  CrossField field;
+  field.normals = unit_normals(filtered_normals);
+
+  report(progress, 0.0, "field: setup");
+  auto t = Clock::now();
+  field.reference = reference_directions(mesh, field.normals);
+  const Eigen::VectorXd kappa = transport_angles(mesh, field.normals, field.reference);
+  const Eigen::VectorXd weights = smoothness_weights(mesh, field.normals, options.weights);
+  st.seconds_setup = since(t);
+
+  t = Clock::now();
+  const double boundary_sigma = options.boundary_sigma >= 0 ? options.boundary_sigma : options.sigma;
+  const BoundaryTurning turning = boundary_turning(mesh, field.normals, boundary_sigma);
+  st.boundary_corners = turning.corners;
+  const AlignmentConstraints align = alignment_constraints(mesh, field.normals, field.reference, options.alignment,
+                                                           options.sigma, progress, &turning.edge_rotation);
+  field.constrained = align.constrained;
+  field.feature_edge = align.feature_edge;
+  record_alignment(align, st);
+  st.seconds_alignment = since(t);
+
+  t = Clock::now();
+  solve_angles(mesh, kappa, weights, align, options, progress, field, st);
+  st.seconds_solve = since(t);
+
+  report(progress, 0.9, "field: singularities");
+  t = Clock::now();
+  const Eigen::VectorXd K = gaussian_curvature(mesh, field.normals, &turning.filtered);
+  st.unit = options.edge_length > 0 ? options.edge_length : 2 * options.sigma;
+  st.spacing = options.cone_spacing * st.unit;
+  const VertexIndices idx = field_indices(mesh, kappa, weights, align, turning, K, progress, field, st);
+  record_singularities(mesh, kappa, weights, idx, field, st);
   st.effective_euler_characteristic = K.sum() / (2.0 * M_PI);
   st.seconds_index = since(t);
 
