@@ -8,6 +8,39 @@
 
 namespace lq {
 
+namespace {
+
+// E = sum_e w (a^T x + c)^2 = 1/2 x^T H x - g^T x + const with H = 2 sum w a a^T, g = -2 sum w c a,
+// over the unknowns x (free angles theta_var, free jumps jump_var; the others are constants).
+void field_energy(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen::VectorXd& weights,
+                  const std::vector<int>& theta_var, const std::vector<int>& jump_var,
+                  const Eigen::VectorXd& theta0, const std::vector<int>& period_jump, int n,
+                  std::vector<Eigen::Triplet<double>>& trip, Eigen::VectorXd& g) {
+  const double quarter = M_PI / 2;
+  trip.reserve(9 * mesh.n_edges());
+  g = Eigen::VectorXd::Zero(n);
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const int i = mesh.face_handle(mesh.halfedge_handle(e, 0)).idx();
+    const int j = mesh.face_handle(mesh.halfedge_handle(e, 1)).idx();
+    const double w = weights[e.idx()];
+    int idx[3];
+    double a[3];
+    int k = 0;
+    double c = kappa[e.idx()];
+    if (theta_var[i] >= 0) { idx[k] = theta_var[i]; a[k++] = 1.0; } else { c += theta0[i]; }
+    if (theta_var[j] >= 0) { idx[k] = theta_var[j]; a[k++] = -1.0; } else { c -= theta0[j]; }
+    if (jump_var[e.idx()] >= 0) { idx[k] = jump_var[e.idx()]; a[k++] = quarter; }
+    else { c += quarter * period_jump[e.idx()]; }
+    for (int r = 0; r < k; ++r) {
+      g[idx[r]] -= 2.0 * w * c * a[r];
+      for (int s = 0; s < k; ++s) trip.emplace_back(idx[r], idx[s], 2.0 * w * a[r] * a[s]);
+    }
+  }
+}
+
+}  // namespace
+
 MiqFieldResult miq_field(const TriMesh& mesh, const Eigen::VectorXd& kappa,
                          const Eigen::VectorXd& weights, const std::vector<char>& constrained,
                          const Eigen::VectorXd& theta_fixed, const MixedIntegerOptions& options,
@@ -47,28 +80,9 @@ MiqFieldResult miq_field(const TriMesh& mesh, const Eigen::VectorXd& kappa,
   }
   out.integer_variables = static_cast<int>(integers.size());
 
-  // E = sum_e w (a^T x + c)^2 = 1/2 x^T H x - g^T x + const with H = 2 sum w a a^T, g = -2 sum w c a.
   std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(9 * mesh.n_edges());
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-  for (auto e : mesh.edges()) {
-    if (mesh.is_boundary(e)) continue;
-    const int i = mesh.face_handle(mesh.halfedge_handle(e, 0)).idx();
-    const int j = mesh.face_handle(mesh.halfedge_handle(e, 1)).idx();
-    const double w = weights[e.idx()];
-    int idx[3];
-    double a[3];
-    int k = 0;
-    double c = kappa[e.idx()];
-    if (theta_var[i] >= 0) { idx[k] = theta_var[i]; a[k++] = 1.0; } else { c += theta0[i]; }
-    if (theta_var[j] >= 0) { idx[k] = theta_var[j]; a[k++] = -1.0; } else { c -= theta0[j]; }
-    if (jump_var[e.idx()] >= 0) { idx[k] = jump_var[e.idx()]; a[k++] = quarter; }
-    else { c += quarter * out.period_jump[e.idx()]; }
-    for (int r = 0; r < k; ++r) {
-      g[idx[r]] -= 2.0 * w * c * a[r];
-      for (int s = 0; s < k; ++s) trip.emplace_back(idx[r], idx[s], 2.0 * w * a[r] * a[s]);
-    }
-  }
+  Eigen::VectorXd g;
+  field_energy(mesh, kappa, weights, theta_var, jump_var, theta0, out.period_jump, n, trip, g);
   out.theta = theta0;
   if (n > 0) {
     MixedIntegerProblem problem;
