@@ -32,8 +32,8 @@ int thread_count(int requested) {
 // Distance of every sample to the surface, in parallel chunks. Each chunk writes only its own
 // entries and the max and sum are taken in sample order afterwards, so the result does not
 // depend on the thread count.
-double max_distance(const SurfaceProjector& surface, const std::vector<Eigen::Vector3d>& pts, int threads,
-                    double* mean) {
+double max_and_mean_distance(const SurfaceProjector& surface, const std::vector<Eigen::Vector3d>& pts,
+                             int threads, double* mean) {
   std::vector<double> dist(pts.size(), 0.0);
   const int n = static_cast<int>(pts.size());
   const int chunks = (n + kChunk - 1) / kChunk;
@@ -49,7 +49,38 @@ double max_distance(const SurfaceProjector& surface, const std::vector<Eigen::Ve
     mx = std::max(mx, d);
     sum += d;
   }
-  if (mean) *mean = pts.empty() ? 0.0 : sum / double(pts.size());
+  *mean = pts.empty() ? 0.0 : sum / double(pts.size());
+  return mx;
+}
+
+// Only the largest distance: a sample whose distance to the last found closest face (an upper
+// bound of its distance to the surface, no search) is already below the chunk's running max
+// cannot raise it and needs no query. The skipped samples' distances are at most the max, so the
+// max is the same value the query of every sample gives; chunks are fixed, so it does not depend
+// on the thread count either.
+double max_distance(const SurfaceProjector& surface, const std::vector<Eigen::Vector3d>& pts, int threads) {
+  const int n = static_cast<int>(pts.size());
+  const int chunks = (n + kChunk - 1) / kChunk;
+  std::vector<double> chunk_max(size_t(chunks), 0.0);
+  // The bound and the query's distance are two roundings of lengths that may be equal: skip only
+  // with a margin far above their round-off.
+  constexpr double kMargin = 1.0 + 1e-9;
+  parallel_tasks(
+      chunks, thread_count(threads),
+      [&](int, int c) {
+        double mx = 0.0;
+        SurfacePoint last;
+        for (int i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+          const Eigen::Vector3d& x = pts[size_t(i)];
+          if (last.triangle >= 0 && surface.distance_to_face(x, last) * kMargin < mx) continue;
+          last = surface.closest(x);
+          mx = std::max(mx, (x - last.position).norm());
+        }
+        chunk_max[size_t(c)] = mx;
+      },
+      {}, {}, "hausdorff distance");
+  double mx = 0.0;
+  for (double d : chunk_max) mx = std::max(mx, d);
   return mx;
 }
 
@@ -114,14 +145,14 @@ HausdorffDistance distances(const QuadMesh& quads, const TriMesh& input, const S
   const double diag = h.bbox_diagonal > 0 ? h.bbox_diagonal : 1.0;
   if (surface && !out_samples.empty()) {
     double mean = 0;
-    h.output_to_input = max_distance(*surface, out_samples, options.threads, &mean) / diag;
+    h.output_to_input = max_and_mean_distance(*surface, out_samples, options.threads, &mean) / diag;
     h.mean_output_to_input = mean / diag;
   }
   if (out_corners.empty()) {
     h.input_to_output = std::numeric_limits<double>::infinity();
   } else {
     const SurfaceProjector output(out_corners);
-    h.input_to_output = max_distance(output, in_samples, options.threads, nullptr) / diag;
+    h.input_to_output = max_distance(output, in_samples, options.threads) / diag;
   }
   h.symmetric = std::max(h.output_to_input, h.input_to_output);
   return h;

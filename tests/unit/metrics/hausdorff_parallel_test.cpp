@@ -39,6 +39,44 @@ TEST(HausdorffParallel, SameFiguresForAnyThreadCount) {
   }
 }
 
+// input_to_output skips the queries of samples that cannot raise the max: it must still be the
+// max over every sample's closest-point distance, to the last bit, for any thread count.
+TEST(HausdorffParallel, InputToOutputIsTheMaxOverEverySample) {
+  TriMesh input = test::make_icosphere(4);  // dense input under a coarse output: most are skipped
+  test::displace_randomly(input, 0.01, 7);
+  input.point(VertexHandle(17)) *= 1.3;  // one spike far from the output: the max is there
+  const QuadMesh q = lq::test::polygon_mesh_of(test::make_icosphere(2));
+  std::vector<Eigen::Vector3d> corners;
+  for (const auto& f : q.faces)
+    for (size_t i = 1; i + 1 < f.size(); ++i)
+      for (int c : {f[0], f[i], f[i + 1]}) corners.push_back(q.vertices.row(c).transpose());
+  const SurfaceProjector output(corners);
+  std::vector<Eigen::Vector3d> samples;  // input_resolution 0: the vertices, then the centroids
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (auto v : input.vertices()) {
+    samples.push_back(to_eigen(input.point(v)));
+    lo = lo.cwiseMin(samples.back());
+    hi = hi.cwiseMax(samples.back());
+  }
+  for (auto f : input.faces()) {
+    Eigen::Vector3d c[3];
+    int k = 0;
+    for (auto v : input.fv_range(f)) c[k++] = to_eigen(input.point(v));
+    samples.push_back((c[0] + c[1] + c[2]) / 3.0);
+  }
+  double every = 0;
+  for (const auto& x : samples) every = std::max(every, (x - output.closest(x).position).norm());
+  const double expected = every / (hi - lo).norm();
+  HausdorffOptions o;
+  for (int t : {1, 3}) {
+    o.threads = t;
+    const HausdorffDistance h = hausdorff_distance(q, input, o);
+    EXPECT_EQ(h.input_samples, int(samples.size()));
+    EXPECT_EQ(h.input_to_output, expected) << t << " threads";
+  }
+  EXPECT_GT(expected, 0.2 / (hi - lo).norm());  // the spike decides it
+}
+
 TEST(HausdorffParallel, KnownDistanceWithManySamples) {
   const TriMesh input = test::make_grid(60, 60, 6.0, 6.0);
   TriMesh lifted = test::make_grid(60, 60, 6.0, 6.0);
