@@ -1,6 +1,8 @@
 #include "lq/field/miq_field.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <Eigen/SparseCore>
 
@@ -40,6 +42,23 @@ void field_energy(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen
 }
 
 }  // namespace
+
+void reduce_free_angles(const TriMesh& mesh, const std::vector<char>& movable,
+                        Eigen::VectorXd& theta, std::vector<int>& period_jump) {
+  const double quarter = M_PI / 2;
+  std::vector<int> turns(mesh.n_faces(), 0);
+  for (int f = 0; f < static_cast<int>(mesh.n_faces()); ++f) {
+    if (!movable[f]) continue;
+    turns[f] = static_cast<int>(std::floor((theta[f] + quarter / 2) / quarter));
+    theta[f] -= quarter * turns[f];
+  }
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const int i = mesh.face_handle(mesh.halfedge_handle(e, 0)).idx();
+    const int j = mesh.face_handle(mesh.halfedge_handle(e, 1)).idx();
+    period_jump[e.idx()] += turns[i] - turns[j];
+  }
+}
 
 MiqFieldResult miq_field(const TriMesh& mesh, const Eigen::VectorXd& kappa,
                          const Eigen::VectorXd& weights, const std::vector<char>& constrained,
@@ -99,6 +118,14 @@ MiqFieldResult miq_field(const TriMesh& mesh, const Eigen::VectorXd& kappa,
     for (auto e : mesh.edges())
       if (jump_var[e.idx()] >= 0)
         out.period_jump[e.idx()] = static_cast<int>(std::lround(x[jump_var[e.idx()]]));
+    int largest = 0;
+    for (int p : out.period_jump) largest = std::max(largest, std::abs(p));
+    if (largest > kMaxStoredPeriodJump) {
+      std::vector<char> movable(nf, 0);
+      for (int f = 0; f < nf; ++f) movable[f] = theta_var[f] >= 0;
+      reduce_free_angles(mesh, movable, out.theta, out.period_jump);
+      out.angles_reduced = true;
+    }
   }
   return out;
 }
