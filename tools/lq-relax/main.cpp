@@ -24,6 +24,7 @@ namespace {
 nlohmann::json relaxation_json(const lq::relax::RelaxStats& r) {
   return {{"surface_vertices", r.surface_vertices}, {"curve_vertices", r.curve_vertices},
           {"fixed_vertices", r.fixed_vertices},     {"watched_input_samples", r.watched_samples},
+          {"watched_cells", r.watched_cells},
           {"shape_iterations", r.shape_iterations},
           {"shape_moves_taken_back", r.shape_taken_back}, {"sweeps", r.sweeps},
           {"accepted_steps", r.accepted_steps},     {"rejected_steps", r.rejected_steps},

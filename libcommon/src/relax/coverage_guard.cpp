@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -10,6 +11,7 @@
 
 #include "lq/metrics/surface_projector.h"
 #include "lq/relax/input_surface.h"
+#include "lq/relax/sample_cells.h"
 
 namespace lq::relax {
 namespace {
@@ -59,11 +61,9 @@ std::vector<Eigen::Vector3d> input_samples(const TriMesh& input) {
 }  // namespace
 
 CoverageGuard::CoverageGuard(const QuadMesh& quads, const TriMesh& input, double growth, double max_move)
-    : quads_(quads), by_quad_(quads.faces.size()), near_by_quad_(quads.faces.size()),
-      min_slack_(quads.faces.size(), std::numeric_limits<double>::infinity()), exposed_count_(quads.faces.size(), 0) {
+    : quads_(quads), covers_(quads.faces.size()), quads_at_(size_t(quads.vertices.rows())), snapshot_(quads.faces.size()) {
   std::vector<Eigen::Vector3d> corners;  // the quads' fan triangles, 2 per quad
   std::vector<int> triangle_quad;
-  std::vector<std::vector<int>> quads_at(size_t(quads.vertices.rows()));
   for (size_t q = 0; q < quads.faces.size(); ++q) {
     const auto& f = quads.faces[q];
     if (f.size() != 4) continue;
@@ -71,94 +71,115 @@ CoverageGuard::CoverageGuard(const QuadMesh& quads, const TriMesh& input, double
       for (int k : {0, t, t + 1}) corners.push_back(quads.vertices.row(f[size_t(k)]).transpose());
       triangle_quad.push_back(int(q));
     }
-    for (int v : f) quads_at[size_t(v)].push_back(int(q));
+    for (int v : f) quads_at_[size_t(v)].push_back(int(q));
+    for (int k = 0; k < 4; ++k) snapshot_[q][size_t(k)] = quads.vertices.row(f[size_t(k)]).transpose();
   }
-  quads_at_ = quads_at;
   bool any_area = false;
   for (size_t t = 0; 3 * t < corners.size() && !any_area; ++t)
     any_area = (corners[3 * t + 1] - corners[3 * t]).cross(corners[3 * t + 2] - corners[3 * t]).squaredNorm() > 0;
   if (!any_area) return;  // nothing to measure against: nothing watched
   const SurfaceProjector tree(corners);
-  const std::vector<Eigen::Vector3d> samples = input_samples(input);
-  std::vector<SurfacePoint> foot(samples.size());
-  std::vector<double> d0(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i) {
-    foot[i] = tree.closest(samples[i]);
-    d0[i] = (foot[i].position - samples[i]).norm();
-    raw_ = std::max(raw_, d0[i]);
-  }
+  SampleCells cells(input_samples(input), [&](const Eigen::Vector3d& x) {
+    const SurfacePoint foot = tree.closest(x);
+    return std::make_pair((foot.position - x).norm(), triangle_quad[size_t(foot.face)]);
+  });
+  raw_ = cells.max_value();
   // Round-off of the distances (quads flat on a flat input are at 0 only up to it) never counts.
   limit_ = (1 + growth) * raw_ + kRoundOff * max_move;
-  for (size_t i = 0; i < samples.size(); ++i) {
-    if (d0[i] <= limit_ - max_move) continue;
-    const int near = triangle_quad[size_t(foot[i].face)];
+  using Decision = SampleCells::Decision;
+  const std::vector<int> watched = cells.select([&](const SampleCell& c) {
+    if (c.value + c.radius <= limit_ - max_move) return Decision::Drop;
+    return c.value + 2 * c.radius <= limit_ ? Decision::Keep : Decision::Split;
+  });
+  for (int i : watched) {
+    const SampleCell& c = cells.cell(i);
     std::vector<int> around;  // the quads sharing a vertex with the nearest one
-    for (int v : quads.faces[size_t(near)])
-      for (int q : quads_at[size_t(v)]) around.push_back(q);
+    for (int v : quads.faces[size_t(c.label)])
+      for (int q : quads_at_[size_t(v)]) around.push_back(q);
     std::sort(around.begin(), around.end());
     around.erase(std::unique(around.begin(), around.end()), around.end());
-    // The nearest first: it is what covers the sample in most states, the check stops there.
-    std::iter_swap(around.begin(), std::find(around.begin(), around.end(), near));
-    const int id = int(sample_.size());
-    sample_.push_back(samples[i]);
-    slack_.push_back(limit_ - d0[i]);
-    near_.push_back(near);
-    near_by_quad_[size_t(near)].push_back(id);
-    min_slack_[size_t(near)] = std::min(min_slack_[size_t(near)], limit_ - d0[i]);
-    for (int q : around) by_quad_[size_t(q)].push_back(id);
-    quads_of_.push_back(std::move(around));
+    const int id = int(center_.size());
+    center_.push_back(cells.point(c.representative));
+    radius_.push_back(c.radius);
+    around_.push_back(std::move(around));
+    cover_.push_back(-1);
+    slot_.push_back(-1);
+    known_.push_back(0);
+    assign(id, c.label);
+    watched_samples_ += cells.size(c);
   }
-  exposed_.assign(sample_.size(), 0);  // the raw positions: every slack test passes
 }
 
-bool CoverageGuard::corners_within(int q, double slack, const std::function<Eigen::Vector3d(int)>& position) const {
-  for (int w : quads_.faces[size_t(q)])
-    if ((position(w) - quads_.vertices.row(w).transpose()).norm() > slack) return false;
-  return true;
+void CoverageGuard::assign(int c, int q) {
+  if (cover_[size_t(c)] >= 0) {
+    // Swap-remove from the old quad's list.
+    auto& old = covers_[size_t(cover_[size_t(c)])];
+    const int moved = old.back();
+    old[size_t(slot_[size_t(c)])] = moved;
+    slot_[size_t(moved)] = slot_[size_t(c)];
+    old.pop_back();
+  }
+  cover_[size_t(c)] = q;
+  slot_[size_t(c)] = int(covers_[size_t(q)].size());
+  covers_[size_t(q)].push_back(c);
+  known_[size_t(c)] = snapshot_distance(c, q);
 }
 
-bool CoverageGuard::near_samples_covered(int q, const std::function<Eigen::Vector3d(int)>& position) const {
-  if (near_by_quad_[size_t(q)].empty() || corners_within(q, min_slack_[size_t(q)], position)) return true;
-  for (int i : near_by_quad_[size_t(q)])
-    if (!covered(i, position)) return false;
-  return true;
+double CoverageGuard::snapshot_distance(int c, int q) const {
+  return std::sqrt(quad_distance2(center_[size_t(c)], snapshot_[size_t(q)].data()));
 }
 
-bool CoverageGuard::exposed_samples_covered(int q, const std::function<Eigen::Vector3d(int)>& position) const {
-  if (exposed_count_[size_t(q)] == 0) return true;
-  for (int i : by_quad_[size_t(q)])
-    if (exposed_[size_t(i)] && !covered(i, position)) return false;
+// How far quad q's corners are from its snapshot: every point of its fan triangles moved by at
+// most that, and so did its distance to any point.
+double CoverageGuard::drift(int q, const std::function<Eigen::Vector3d(int)>& position) const {
+  double d = 0;
+  const auto& f = quads_.faces[size_t(q)];
+  for (int k = 0; k < 4; ++k) d = std::max(d, (position(f[size_t(k)]) - snapshot_[size_t(q)][size_t(k)]).norm());
+  return d;
+}
+
+bool CoverageGuard::cell_within(int c, int q, const std::function<Eigen::Vector3d(int)>& position) const {
+  const double room = limit_ - radius_[size_t(c)];
+  if (!(room >= 0)) return false;
+  const auto& f = quads_.faces[size_t(q)];
+  Eigen::Vector3d p[4];
+  for (int k = 0; k < 4; ++k) p[k] = position(f[size_t(k)]);
+  return quad_distance2(center_[size_t(c)], p) <= room * room;
+}
+
+int CoverageGuard::other_cover(int c, int q, const std::function<Eigen::Vector3d(int)>& position) const {
+  for (int r : around_[size_t(c)])
+    if (r != q && cell_within(c, r, position)) return r;
+  return -1;
+}
+
+bool CoverageGuard::quad_covered(int q, const std::function<Eigen::Vector3d(int)>& position) const {
+  if (covers_[size_t(q)].empty()) return true;
+  const double delta = drift(q, position);
+  for (int c : covers_[size_t(q)]) {
+    if (known_[size_t(c)] + delta + radius_[size_t(c)] <= limit_) continue;
+    if (!cell_within(c, q, position) && other_cover(c, q, position) < 0) return false;
+  }
   return true;
 }
 
 void CoverageGuard::update(int v, const std::function<Eigen::Vector3d(int)>& position) {
   for (int q : quads_at_[size_t(v)]) {
-    const bool all_within = corners_within(q, min_slack_[size_t(q)], position);
-    for (int i : near_by_quad_[size_t(q)]) {
-      const char now = all_within ? 0 : char(!within_slack(i, position));
-      if (now == exposed_[size_t(i)]) continue;
-      exposed_[size_t(i)] = now;
-      for (int r : quads_of_[size_t(i)]) exposed_count_[size_t(r)] += now ? 1 : -1;
+    const double delta = drift(q, position);
+    bool fresh = true;
+    for (int c : covers_[size_t(q)]) fresh = fresh && known_[size_t(c)] + delta + radius_[size_t(c)] <= limit_;
+    if (fresh) continue;
+    // Measure again from where the corners are now; cells q no longer covers pass on.
+    const auto& f = quads_.faces[size_t(q)];
+    for (int k = 0; k < 4; ++k) snapshot_[size_t(q)][size_t(k)] = position(f[size_t(k)]);
+    const std::vector<int> cells = covers_[size_t(q)];  // assign() edits the list
+    for (int c : cells) {
+      known_[size_t(c)] = snapshot_distance(c, q);
+      if (known_[size_t(c)] + radius_[size_t(c)] <= limit_) continue;
+      const int r = other_cover(c, q, position);
+      if (r >= 0) assign(c, r);
     }
   }
-}
-
-bool CoverageGuard::within_slack(int i, const std::function<Eigen::Vector3d(int)>& position) const {
-  return corners_within(near_[size_t(i)], slack_[size_t(i)], position);
-}
-
-bool CoverageGuard::covered(int i, const std::function<Eigen::Vector3d(int)>& position) const {
-  // The point of the nearest quad that was the sample's foot moved by at most its corners' largest
-  // displacement: within the slack, no distance needs computing.
-  if (within_slack(i, position)) return true;
-  const double limit2 = limit_ * limit_;
-  for (int q : quads_of_[size_t(i)]) {
-    const auto& f = quads_.faces[size_t(q)];
-    Eigen::Vector3d p[4];
-    for (int k = 0; k < 4; ++k) p[k] = position(f[size_t(k)]);
-    if (quad_distance2(sample_[size_t(i)], p) <= limit2) return true;
-  }
-  return false;
 }
 
 }  // namespace lq::relax

@@ -255,7 +255,7 @@ bool Relaxer::acceptable(int v, const Eigen::Vector3d& y, double bound) {
   }
   const auto at = [&](int w) { return w == v ? y : pos_[size_t(w)]; };
   for (const Incidence& in : inc)
-    if (!coverage_.near_samples_covered(in.quad, at) || !coverage_.exposed_samples_covered(in.quad, at)) return false;
+    if (!coverage_.quad_covered(in.quad, at)) return false;
   trial_center_.resize(inc.size());
   for (size_t k = 0; k < inc.size(); ++k)
     if (!center_within_limit(inc[k].quad, v, y, trial_center_[k])) return false;
@@ -381,7 +381,7 @@ void Relaxer::count_low_quads(RelaxStats& stats) const {
 }
 
 // Whether quad q with its corners at x keeps its scaled Jacobian floor, no edge shorter than
-// min(its current length, 5% of s), the watched input samples around it covered (coverage_guard.h)
+// min(its current length, 5% of s), the watched input samples it covers still covered (coverage_guard.h)
 // and its centre within the deviation limit (`center` gets the centre's foot point).
 bool Relaxer::quad_acceptable(int q, const std::vector<Eigen::Vector3d>& x, SurfacePoint& center) const {
   const auto& f = quads_.faces[size_t(q)];
@@ -393,7 +393,7 @@ bool Relaxer::quad_acceptable(int q, const std::vector<Eigen::Vector3d>& x, Surf
     if ((p[i] - p[(i + 1) & 3]).norm() < std::min(now, kMinEdgeFraction * s_)) return false;
   }
   const auto at = [&](int w) { return x[size_t(w)]; };
-  if (!coverage_.near_samples_covered(q, at) || !coverage_.exposed_samples_covered(q, at)) return false;
+  if (!coverage_.quad_covered(q, at)) return false;
   const Eigen::Vector3d c = 0.25 * (p[0] + p[1] + p[2] + p[3]);
   center = center_where_[size_t(q)];
   if (surface_.distance_to_face(c, center) <= deviation_limit_[size_t(q)]) return true;
@@ -489,6 +489,7 @@ void Relaxer::shape_iterations(RelaxStats& stats) {
 QuadMesh Relaxer::run(const Progress& progress, RelaxStats& stats) {
   count_roles(stats);
   stats.watched_samples = coverage_.watched_samples();
+  stats.watched_cells = coverage_.watched_cells();
   freeze_quad_normals();
   stats.folded_corners_before = count_folded_corners();
   const std::clock_t c0 = std::clock();

@@ -60,6 +60,7 @@ struct RelaxStats {
   int curve_vertices = 0;    //!< moved along a feature or boundary curve
   int fixed_vertices = 0;    //!< kept in place (corners, non-quad faces, holes of the extraction)
   int watched_samples = 0;   //!< input samples the Hausdorff bound checks (coverage_guard.h)
+  int watched_cells = 0;     //!< the cells they are checked in
   int shape_iterations = 0;  //!< local/global shape iterations run
   long shape_taken_back = 0; //!< vertex moves of the shape iterations taken back (a bound broken)
   int sweeps = 0;            //!< sweeps run
