@@ -265,6 +265,30 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"missing_input", "lq.quads/1", "--input /nonexistent/mesh.obj", "/nonexistent/mesh.obj", "cannot open"}),
     [](const auto& info) { return info.param.name; });
 
+class RelaxOptionOutOfRange : public ::testing::TestWithParam<std::string> {};
+
+// A flag out of its range is a usage error, found before any file is read.
+TEST_P(RelaxOptionOutOfRange, ExitsTwoNamingTheFlagAndWritesNothing) {
+  const std::string dir = lq::test::temp_dir("relax-range");
+  write_grid_case(dir, 4, 0.0, 0.0, "lq.quads/1");
+  const std::string out_dir = dir + "/out";
+  fs::create_directories(out_dir);
+  const std::string flag = GetParam().substr(0, GetParam().find(' '));
+  const auto r = run_command(relax() + " " + dir + "/grid.quads.obj -o " + out_dir + "/grid.relaxed.obj " + GetParam());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("lq-relax: error: " + flag), std::string::npos) << r.err;
+  EXPECT_TRUE(lq::test::directory_empty(out_dir));
+}
+
+INSTANTIATE_TEST_SUITE_P(Flags, RelaxOptionOutOfRange,
+                         ::testing::Values("--max-displacement -0.1", "--smoothing-displacement -1",
+                                           "--shape-iterations -1", "--shape-damping 0", "--shape-size-weight 1.5",
+                                           "--max-sweeps -1", "--keep-jacobian 1.5", "--keep-jacobian -2",
+                                           "--size-weight -1", "--smoothing-size-weight -1", "--aspect-weight 2",
+                                           "--deviation-share -1", "--hausdorff-growth -0.01",
+                                           "--hausdorff-growth nan", "--feature-angle 0", "--feature-angle 190",
+                                           "--reference-length -1"));
+
 TEST(Relax, HelpExplainsEveryFlagWithItsDefault) {
   const auto r = run_command(relax() + " --help");
   ASSERT_EQ(r.exit_code, 0);
