@@ -49,6 +49,12 @@ void add_relax_options(CLI::App& app, relax::RelaxOptions& options, double& feat
                  "Input edges with a dihedral angle above this (degrees) are feature curves that vertices slide along; "
                  "180: none (default: lq-field's --feature-angle from the sidecar, else 40)")
       ->check(cli::positive())->check(CLI::Range(0.0, 180.0));
+  app.add_flag("--valence-targets", options.valence_targets,
+               "Corners at an interior vertex of k != 4 quads aim at 360/k degrees instead of 90");
+  app.add_option("--robust-angles", options.robust_angles,
+                 "> 0: while smoothing, corners pay |angle - target| (smoothed by this many radians) instead of its "
+                 "square (0: off)")
+      ->capture_default_str()->check(cli::non_negative());
   app.add_option("--reference-length", options.reference_length,
                  "Edge length the energy aims at, model units (default 0: s from the sidecar)")
       ->capture_default_str()->check(cli::non_negative());

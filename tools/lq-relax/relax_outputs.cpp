@@ -38,7 +38,8 @@ nlohmann::json options_json(const relax::RelaxOptions& o) {
           {"hausdorff_growth", o.hausdorff_growth},
           {"feature_angle_deg", o.feature_angle_deg}, {"reference_length", o.reference_length},
           {"shape_iterations", o.shape_iterations}, {"shape_damping", o.shape_damping},
-          {"shape_size_weight", o.shape_size_weight}};
+          {"shape_size_weight", o.shape_size_weight}, {"valence_targets", o.valence_targets},
+          {"robust_angles", o.robust_angles}};
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ class Relaxer {
   CoverageGuard coverage_;
   std::vector<Eigen::Vector3d> original_, pos_;
   std::vector<double> target_length_;            // per vertex: the edge length its corner aims at
+  std::vector<double> target_cos_;               // per vertex: cosine of the angle its corners aim at
   std::vector<std::vector<Incidence>> incident_;
   std::vector<double> start_jacobian_;           // per face (quads only): the input's
   std::vector<double> jacobian_floor_;           // per face: the least scaled Jacobian it may reach
@@ -102,6 +103,13 @@ Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const Re
   for (size_t v = 0; v < original_.size(); ++v) original_[v] = quads.vertices.row(Eigen::Index(v)).transpose();
   pos_ = original_;
   build_incidence();
+  // Right corners, except at interior vertices of k != 4 quads when asked: 360 / k degrees there.
+  target_cos_.assign(pos_.size(), 0.0);
+  if (o.valence_targets)
+    for (size_t v = 0; v < pos_.size(); ++v) {
+      const size_t k = incident_[v].size();
+      if (roles_.role[v] == VertexRole::Surface && k >= 3 && k != 4) target_cos_[v] = std::cos(2 * M_PI / double(k));
+    }
   // The sizing field at the input face under each vertex, else the reference length.
   target_length_.assign(pos_.size(), l);
   if (sizing && sizing->size() > 0)
@@ -207,6 +215,7 @@ double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen:
   p.epsilon = eps;
   // The size term helps untangling find room; shape improvement mostly asks for right angles.
   if (!(eps > 0)) p.size_weight = options_.smoothing_size_weight;
+  if (!(eps > 0)) p.robust_delta = options_.robust_angles;
   double e = 0;
   if (grad) grad->setZero();
   for (const Incidence& in : incident_[size_t(v)]) {
@@ -216,8 +225,10 @@ double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen:
       const Eigen::Vector3d a = corner_point(in.quad, j, v, x), b = corner_point(in.quad, j + 1, v, x),
                             c = corner_point(in.quad, j + 3, v, x);
       Eigen::Vector3d g1, g2;
-      const double l = target_length_[size_t(quads_.faces[size_t(in.quad)][size_t(j & 3)])];
+      const int corner = quads_.faces[size_t(in.quad)][size_t(j & 3)];
+      const double l = target_length_[size_t(corner)];
       p.inverse_length2 = 1.0 / (l * l);
+      p.target_cos = target_cos_[size_t(corner)];
       const double f = corner_energy(b - a, c - a, n, p, grad ? &g1 : nullptr, grad ? &g2 : nullptr);
       if (!std::isfinite(f)) return f;
       e += f;

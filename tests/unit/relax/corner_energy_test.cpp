@@ -73,6 +73,63 @@ TEST(CornerEnergy, GradientMatchesFiniteDifferences) {
   }
 }
 
+TEST(CornerEnergy, TargetAngleShapeTermIsOneExactlyAtTheTarget) {
+  CornerEnergyParameters p;
+  p.size_weight = 0;
+  for (double target : {72.0, 120.0}) {
+    p.target_cos = std::cos(target * M_PI / 180);
+    const double sphi = std::sin(target * M_PI / 180);
+    for (double deg : {50.0, 72.0, 90.0, 120.0, 150.0}) {
+      const double t = deg * M_PI / 180;
+      const Eigen::Vector3d e1(3, 0, 0), e2(0.5 * std::cos(t), 0.5 * std::sin(t), 0);
+      // (1 - cos(phi) cos(angle)) / (sin(phi) sin(angle)), whatever the legs.
+      EXPECT_NEAR(corner_energy(e1, e2, kZ, p), (1 - p.target_cos * std::cos(t)) / (sphi * std::sin(t)), 1e-12)
+          << "target " << target << " angle " << deg;
+    }
+    const double t = target * M_PI / 180;
+    EXPECT_NEAR(corner_energy({1, 0, 0}, {std::cos(t), std::sin(t), 0}, kZ, p), 1.0, 1e-14);
+    Eigen::Vector3d g1, g2;
+    // At the target with equal legs and no size term the angle cannot improve: no tangential
+    // gradient (the shape term does not depend on the legs' lengths).
+    corner_energy({1, 0, 0}, {std::cos(t), std::sin(t), 0}, kZ, p, &g1, &g2);
+    EXPECT_LT(g1.norm() + g2.norm(), 1e-12) << "target " << target;
+  }
+}
+
+TEST(CornerEnergy, RobustShapeTermGrowsLikeTheAngleDeviation) {
+  CornerEnergyParameters p;
+  p.size_weight = 0;
+  p.robust_delta = 0.01;
+  for (double dev : {0.0, 5.0, 20.0}) {
+    const double t = (90 + dev) * M_PI / 180;
+    const double f = corner_energy({2, 0, 0}, {std::cos(t), std::sin(t), 0}, kZ, p);
+    EXPECT_NEAR(f, std::sqrt(2 * (1 / std::sin(t) - 1) + 1e-4), 1e-12) << dev;
+    // sqrt(2 (1 / cos(x) - 1)) = |x| (1 + 5 x² / 24 + ...): the deviation in radians.
+    const double x = dev * M_PI / 180;
+    EXPECT_NEAR(f, std::hypot(x, 0.01), 0.25 * x * x * x + 1e-9) << dev;
+  }
+}
+
+TEST(CornerEnergy, GradientWithTargetAngleAndRobustTermMatchesFiniteDifferences) {
+  const Eigen::Vector3d e1(0.9, 0.2, 0.1), e2(-0.3, 1.2, -0.05), n = Eigen::Vector3d(0.1, -0.05, 1).normalized();
+  for (double delta : {0.0, 0.05}) {
+    CornerEnergyParameters p;
+    p.inverse_length2 = 1 / 1.3;
+    p.size_weight = 0.3;
+    p.aspect_weight = 0.2;
+    p.target_cos = std::cos(72 * M_PI / 180);
+    p.robust_delta = delta;
+    Eigen::Vector3d g1, g2;
+    corner_energy(e1, e2, n, p, &g1, &g2);
+    const double h = 1e-6;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d d = Eigen::Vector3d::Unit(k) * h;
+      EXPECT_NEAR(g1[k], (corner_energy(e1 + d, e2, n, p) - corner_energy(e1 - d, e2, n, p)) / (2 * h), 1e-6) << delta;
+      EXPECT_NEAR(g2[k], (corner_energy(e1, e2 + d, n, p) - corner_energy(e1, e2 - d, n, p)) / (2 * h), 1e-6) << delta;
+    }
+  }
+}
+
 TEST(QuadQuality, CornerJacobianIsTheSignedSine) {
   const Eigen::Vector3d o(0, 0, 0);
   EXPECT_NEAR(corner_jacobian(o, {2, 0, 0}, {0, 3, 0}, kZ), 1.0, 1e-15);

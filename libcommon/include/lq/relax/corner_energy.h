@@ -15,6 +15,11 @@
 //! weight a); (D² + 1) / D >= 2 with equality for the area of the reference (size, weight w). With
 //! eps = 0, chi = D for D > 0 and the energy is +infinity for D <= 0: a descent step can never
 //! fold a valid corner. The minimum, 1 + 2 w, is a right corner with legs l.
+//!
+//! A corner may aim at another angle phi (360 / k degrees at an interior vertex of k quads, where
+//! right angles cannot all be): the shape term L is then (L - cos(phi) C) / sin(phi), C = (e1 . e2)
+//! / l², so the shape part is (1 - cos(phi) cos(angle)) / (sin(phi) sin(angle)) >= 1, equality
+//! exactly at angle = phi, still +infinity as the corner folds (phi = 90 degrees: the terms above).
 
 #include <Eigen/Core>
 
@@ -26,6 +31,8 @@ struct CornerEnergyParameters {
   double size_weight = 0.05;     //!< w: weight of the size term against the shape term
   double aspect_weight = 0.0;    //!< a: share of the shape term that also asks for equal legs
   double epsilon = 0.0;          //!< eps: 0 is the barrier; > 0 the untangling regularization
+  double robust_delta = 0.0;     //!< > 0: the shape term grows like |angle - phi| (smoothed by this, radians)
+  double target_cos = 0.0;       //!< cos(phi), phi the angle the shape term aims at (0: a right angle), |.| < 1
 };
 
 //! \brief Value of the corner energy and, when g1/g2 are given, its gradient with respect to e1

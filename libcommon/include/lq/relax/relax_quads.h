@@ -52,6 +52,11 @@ struct RelaxOptions {
   double shape_damping = 0.5;      //!< mu of shape_solve.h: larger takes shorter global steps
   //! Share of the target squares' side that is the reference length (the rest is the fitted side)
   double shape_size_weight = 0.0;
+  //! Corners at an interior vertex of k != 4 quads aim at 360 / k degrees (corner_energy.h), not 90
+  bool valence_targets = false;
+  //! > 0: while smoothing valid corners, the shape term grows like |angle - target| (smoothed by
+  //! this many radians) instead of its square, so that deviation gathers where it is forced
+  double robust_angles = 0.0;
 };
 
 //! \brief What the relaxation did.
