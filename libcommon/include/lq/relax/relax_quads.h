@@ -52,6 +52,11 @@ struct RelaxOptions {
   double shape_damping = 0.5;      //!< mu of shape_solve.h: larger takes shorter global steps
   //! Share of the target squares' side that is the reference length (the rest is the fitted side)
   double shape_size_weight = 0.0;
+  //! Corners at an interior vertex of k != 4 quads aim at 360 / k degrees (corner_energy.h), not 90
+  bool valence_targets = false;
+  //! > 0: while smoothing valid corners, the shape term grows like |angle - target| (smoothed by
+  //! this many radians) instead of its square, so that deviation gathers where it is forced
+  double robust_angles = 0.0;
 };
 
 //! \brief What the relaxation did.
@@ -60,6 +65,7 @@ struct RelaxStats {
   int curve_vertices = 0;    //!< moved along a feature or boundary curve
   int fixed_vertices = 0;    //!< kept in place (corners, non-quad faces, holes of the extraction)
   int watched_samples = 0;   //!< input samples the Hausdorff bound checks (coverage_guard.h)
+  int watched_cells = 0;     //!< the cells they are checked in
   int shape_iterations = 0;  //!< local/global shape iterations run
   long shape_taken_back = 0; //!< vertex moves of the shape iterations taken back (a bound broken)
   int sweeps = 0;            //!< sweeps run
