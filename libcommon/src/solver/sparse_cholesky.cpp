@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include <Eigen/SparseCholesky>
 
@@ -35,6 +37,7 @@ struct FactorWalk {
   std::vector<double> pivot;   // weight of position c in A^{-1} = P^T L^-T D^-1 L^-1 P (D or 1)
   std::vector<int> parent;     // elimination tree: smallest off-diagonal row of column c, or -1
   std::vector<int> position;   // position[j] = row of original index j in the permuted factor
+  double nnz_l = 0;            // stored entries of L with its diagonal: the cost of one solve
 
   void derive_tree() {
     parent.assign(n, -1);
@@ -109,7 +112,122 @@ struct SparseCholesky::Impl {
     s.packed = 1;
     return s;
   }
+
+  void start_common() {
+    if (common_started) return;
+    cholmod_start(&common);
+    // AUTO: simplicial for thin factors (chains, small systems), supernodal (BLAS) for wide ones.
+    common.supernodal = CHOLMOD_AUTO;
+    common.print = 0;
+    common.error_handler = nullptr;
+    common_started = true;
+  }
+
+  // The pivot ratio of CHOLMOD's factor, or none when a pivot is not positive.
+  std::optional<double> cholmod_pivot_ratio() {
+    if (common.status == CHOLMOD_NOT_POSDEF || factor->minor < factor->n) return std::nullopt;
+    if (factor->is_super || factor->is_ll)
+      return cholmod_rcond(factor, &common);  // squared for LL^T: a pivot ratio
+    // Simplicial LDL^T does not stop at negative pivots: check D (first entry of each column).
+    const int* p = static_cast<const int*>(factor->p);
+    const double* x = static_cast<const double*>(factor->x);
+    double dmin = std::numeric_limits<double>::infinity(), dmax = 0;
+    for (size_t j = 0; j < factor->n; ++j) {
+      dmin = std::min(dmin, x[p[j]]);
+      dmax = std::max(dmax, x[p[j]]);
+    }
+    if (!(dmin > 0) || !std::isfinite(dmax)) return std::nullopt;
+    return dmin / dmax;
+  }
+
+  // Numeric factorization by CHOLMOD, analysing A first when its pattern is new.
+  std::optional<double> factorize_cholmod(const Eigen::SparseMatrix<double>& A, bool new_pattern, int& analyses) {
+    start_common();
+    if (simplicial) cholmod_free_factor(&simplicial, &common);
+    cholmod_sparse sparse = view(A);
+    if (new_pattern || !factor) {
+      if (factor) cholmod_free_factor(&factor, &common);
+      factor = cholmod_analyze(&sparse, &common);
+      ++analyses;
+      if (!factor) throw SolverError("CHOLMOD analysis failed (status " + std::to_string(common.status) + ")");
+      n = A.rows();
+      nnz = A.nonZeros();
+    }
+    int done = cholmod_factorize(&sparse, factor, &common);
+    if (!done || common.status == CHOLMOD_OUT_OF_MEMORY)
+      throw SolverError("CHOLMOD factorization failed (status " + std::to_string(common.status) + ")");
+    return cholmod_pivot_ratio();
+  }
+
+  // The walk of the simplicial LL^T copy of the factor (made once per factorization).
+  FactorWalk cholmod_walk() {
+    if (!simplicial) {
+      simplicial = cholmod_copy_factor(factor, &common);
+      if (!simplicial || !cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, simplicial, &common))
+        throw SolverError("CHOLMOD: conversion to a simplicial factor failed");
+    }
+    const int size = static_cast<int>(n);
+    const int* p = static_cast<const int*>(simplicial->p);
+    const int* nz = static_cast<const int*>(simplicial->nz);
+    const int* perm = static_cast<const int*>(simplicial->Perm);
+    FactorWalk walk;
+    walk.n = size;
+    walk.position.resize(size);
+    walk.col_begin.resize(size);
+    walk.col_end.resize(size);
+    walk.rows = static_cast<const int*>(simplicial->i);
+    walk.values = static_cast<const double*>(simplicial->x);
+    walk.diag.assign(size, 1.0);
+    walk.pivot.assign(size, 1.0);
+    for (int c = 0; c < size; ++c) {
+      walk.col_begin[c] = p[c];
+      walk.col_end[c] = p[c] + nz[c];
+      walk.nnz_l += nz[c];
+      for (int e = walk.col_begin[c]; e < walk.col_end[c]; ++e)
+        if (walk.rows[e] == c) walk.diag[c] = walk.values[e];
+      walk.position[perm ? perm[c] : c] = c;
+    }
+    return walk;
+  }
 #endif
+
+  // Numeric factorization by Eigen, analysing A first when its pattern is new.
+  std::optional<double> factorize_eigen(const Eigen::SparseMatrix<double>& A, bool new_pattern, int& analyses) {
+    if (!ldlt) ldlt = std::make_unique<ExposedLdlt>();
+    if (new_pattern) {
+      ldlt->analyzePattern(A);
+      ++analyses;
+      n = A.rows();
+      nnz = A.nonZeros();
+    }
+    ldlt->factorize(A);
+    if (ldlt->info() != Eigen::Success) return std::nullopt;
+    const Eigen::VectorXd& D = ldlt->vectorD();
+    if (D.size() == 0) return 1.0;
+    double dmin = D.minCoeff(), dmax = D.maxCoeff();
+    if (!(dmin > 0) || !std::isfinite(dmax)) return std::nullopt;
+    return dmin / dmax;
+  }
+
+  // The walk of Eigen's unit LDL^T factor.
+  FactorWalk eigen_walk() const {
+    const int size = static_cast<int>(n);
+    const Eigen::SparseMatrix<double>& L = ldlt->raw_factor();
+    FactorWalk walk;
+    walk.n = size;
+    walk.position.resize(size);
+    walk.col_begin.assign(L.outerIndexPtr(), L.outerIndexPtr() + size);
+    walk.col_end.assign(L.outerIndexPtr() + 1, L.outerIndexPtr() + size + 1);
+    walk.rows = L.innerIndexPtr();
+    walk.values = L.valuePtr();
+    walk.diag.assign(size, 1.0);
+    walk.nnz_l = static_cast<double>(L.nonZeros()) + size;
+    const Eigen::VectorXd& D = ldlt->vectorD();
+    walk.pivot.assign(D.data(), D.data() + size);
+    const auto& P = ldlt->permutationP().indices();  // (P x)[P(j)] = x[j]
+    for (int j = 0; j < size; ++j) walk.position[j] = P(j);
+    return walk;
+  }
 };
 
 SparseCholesky::SparseCholesky(Backend backend) : impl_(std::make_unique<Impl>()) {
@@ -147,67 +265,15 @@ bool SparseCholesky::factorize(const Eigen::SparseMatrix<double>& A_in) {
     pivot_ratio_ = 1;
     return true;
   }
+  std::optional<double> ratio;
 #ifdef LQ_HAVE_CHOLMOD
-  if (backend_ == Backend::Cholmod) {
-    if (!m.common_started) {
-      cholmod_start(&m.common);
-      // AUTO: simplicial for thin factors (chains, small systems), supernodal (BLAS) for wide ones.
-      m.common.supernodal = CHOLMOD_AUTO;
-      m.common.print = 0;
-      m.common.error_handler = nullptr;
-      m.common_started = true;
-    }
-    if (m.simplicial) cholmod_free_factor(&m.simplicial, &m.common);
-    cholmod_sparse view = Impl::view(A);
-    if (new_pattern || !m.factor) {
-      if (m.factor) cholmod_free_factor(&m.factor, &m.common);
-      m.factor = cholmod_analyze(&view, &m.common);
-      ++analyses_;
-      if (!m.factor) throw SolverError("CHOLMOD analysis failed (status " +
-                                       std::to_string(m.common.status) + ")");
-      m.n = A.rows();
-      m.nnz = A.nonZeros();
-    }
-    int done = cholmod_factorize(&view, m.factor, &m.common);
-    if (!done || m.common.status == CHOLMOD_OUT_OF_MEMORY)
-      throw SolverError("CHOLMOD factorization failed (status " + std::to_string(m.common.status) + ")");
-    if (m.common.status == CHOLMOD_NOT_POSDEF || m.factor->minor < m.factor->n) return false;
-    if (!m.factor->is_super && !m.factor->is_ll) {
-      // Simplicial LDL^T does not stop at negative pivots: check D (first entry of each column).
-      const int* p = static_cast<const int*>(m.factor->p);
-      const double* x = static_cast<const double*>(m.factor->x);
-      double dmin = std::numeric_limits<double>::infinity(), dmax = 0;
-      for (size_t j = 0; j < m.factor->n; ++j) {
-        dmin = std::min(dmin, x[p[j]]);
-        dmax = std::max(dmax, x[p[j]]);
-      }
-      if (!(dmin > 0) || !std::isfinite(dmax)) return false;
-      pivot_ratio_ = dmin / dmax;
-    } else {
-      pivot_ratio_ = cholmod_rcond(m.factor, &m.common);  // squared for LL^T: a pivot ratio
-    }
-    m.ok = pivot_ratio_ >= singular_pivot_ratio;
-    return m.ok;
-  }
+  if (backend_ == Backend::Cholmod)
+    ratio = m.factorize_cholmod(A, new_pattern, analyses_);
+  else
 #endif
-  if (!m.ldlt) m.ldlt = std::make_unique<ExposedLdlt>();
-  if (new_pattern) {
-    m.ldlt->analyzePattern(A);
-    ++analyses_;
-    m.n = A.rows();
-    m.nnz = A.nonZeros();
-  }
-  m.ldlt->factorize(A);
-  if (m.ldlt->info() != Eigen::Success) return false;
-  const Eigen::VectorXd& D = m.ldlt->vectorD();
-  if (D.size() == 0) {
-    pivot_ratio_ = 1;
-    m.ok = true;
-    return true;
-  }
-  double dmin = D.minCoeff(), dmax = D.maxCoeff();
-  if (!(dmin > 0) || !std::isfinite(dmax)) return false;
-  pivot_ratio_ = dmin / dmax;
+    ratio = m.factorize_eigen(A, new_pattern, analyses_);
+  if (!ratio) return false;
+  pivot_ratio_ = *ratio;
   m.ok = pivot_ratio_ >= singular_pivot_ratio;
   return m.ok;
 }
@@ -266,112 +332,84 @@ Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& B) const {
   return m.ldlt->solve(B);
 }
 
-Eigen::MatrixXd SparseCholesky::inverse_block(const std::vector<int>& indices) {
-  Impl& m = *impl_;
-  if (!m.ok) throw SolverError("sparse Cholesky: inverse_block without a successful factorization");
-  const int n = static_cast<int>(m.n);
-  const int k = static_cast<int>(indices.size());
-  for (int a = 0; a < k; ++a)
-    if (indices[a] < 0 || indices[a] >= n) throw SolverError("inverse_block: index out of range");
-  if (k == 0) return Eigen::MatrixXd(0, 0);
-  FactorWalk walk;
-  walk.n = n;
-  walk.position.resize(n);
-  double nnz_l = 0;
-#ifdef LQ_HAVE_CHOLMOD
-  if (backend_ == Backend::Cholmod) {
-    if (!m.simplicial) {
-      m.simplicial = cholmod_copy_factor(m.factor, &m.common);
-      if (!m.simplicial ||
-          !cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, m.simplicial, &m.common))
-        throw SolverError("CHOLMOD: conversion to a simplicial factor failed");
-    }
-    const cholmod_factor* L = m.simplicial;
-    const int* p = static_cast<const int*>(L->p);
-    const int* nz = static_cast<const int*>(L->nz);
-    const int* perm = static_cast<const int*>(L->Perm);
-    walk.col_begin.resize(n);
-    walk.col_end.resize(n);
-    walk.rows = static_cast<const int*>(L->i);
-    walk.values = static_cast<const double*>(L->x);
-    walk.diag.assign(n, 1.0);
-    walk.pivot.assign(n, 1.0);
-    for (int c = 0; c < n; ++c) {
-      walk.col_begin[c] = p[c];
-      walk.col_end[c] = p[c] + nz[c];
-      nnz_l += nz[c];
-      for (int e = walk.col_begin[c]; e < walk.col_end[c]; ++e)
-        if (walk.rows[e] == c) walk.diag[c] = walk.values[e];
-      walk.position[perm ? perm[c] : c] = c;
-    }
-  } else
-#endif
-  {
-    const Eigen::SparseMatrix<double>& L = m.ldlt->raw_factor();
-    walk.col_begin.assign(L.outerIndexPtr(), L.outerIndexPtr() + n);
-    walk.col_end.assign(L.outerIndexPtr() + 1, L.outerIndexPtr() + n + 1);
-    walk.rows = L.innerIndexPtr();
-    walk.values = L.valuePtr();
-    walk.diag.assign(n, 1.0);
-    nnz_l = static_cast<double>(L.nonZeros()) + n;
-    const Eigen::VectorXd& D = m.ldlt->vectorD();
-    walk.pivot.assign(D.data(), D.data() + n);
-    const auto& P = m.ldlt->permutationP().indices();  // (P x)[P(j)] = x[j]
-    for (int j = 0; j < n; ++j) walk.position[j] = P(j);
-  }
-  walk.derive_tree();
+namespace {
 
-  // cnt[c]: how many of the paths pass through position c (= requested positions in c's
-  // subtree); children precede parents, so one ascending sweep accumulates it.
-  std::vector<int> cnt(n, 0);
-  for (int a = 0; a < k; ++a) cnt[walk.position[indices[a]]] += 1;
-  for (int c = 0; c < n; ++c)
+// cnt[c]: how many of the forward paths of `indices` pass through position c (= requested
+// positions in c's subtree); children precede parents, so one ascending sweep accumulates it.
+std::vector<int> path_counts(const FactorWalk& walk, const std::vector<int>& indices) {
+  std::vector<int> cnt(walk.n, 0);
+  for (int i : indices) cnt[walk.position[i]] += 1;
+  for (int c = 0; c < walk.n; ++c)
     if (walk.parent[c] >= 0) cnt[walk.parent[c]] += cnt[c];
+  return cnt;
+}
+
+// Two ways to the block: sparse forward paths and their products (cost ~ pairs, partly in
+// GEMM), or dense solves of k unit vectors (cost ~ k * 4 nnz(L)); long thin elimination trees
+// (a chain ordered by AMD) favour the latter.
+bool paths_are_cheaper(const FactorWalk& walk, const std::vector<int>& cnt, int k) {
   double path_entries = 0, path_pairs = 0;
-  for (int c = 0; c < n; ++c) {
+  for (int c = 0; c < walk.n; ++c) {
     path_entries += cnt[c];
     path_pairs += 0.5 * static_cast<double>(cnt[c]) * cnt[c];
   }
-  // Two ways to the block: sparse forward paths and their products (cost ~ pairs, partly in
-  // GEMM), or dense solves of k unit vectors (cost ~ k * 4 nnz(L)); long thin elimination trees
-  // (a chain ordered by AMD) favour the latter.
   const double cost_paths = 0.3 * path_pairs + 2.0 * path_entries;
-  const double cost_dense = static_cast<double>(k) * (4.0 * nnz_l + 2.0 * n);
+  const double cost_dense = static_cast<double>(k) * (4.0 * walk.nnz_l + 2.0 * walk.n);
   const bool paths_fit = path_entries * 12.0 < 1.0e9;
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(k, k);
-  if (!paths_fit || cost_dense < cost_paths) {
-    const int batch = 32;
-    for (int a0 = 0; a0 < k; a0 += batch) {
-      int nb = std::min(batch, k - a0);
-      Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, nb);
-      for (int t = 0; t < nb; ++t) E(indices[a0 + t], t) = 1.0;
-      Eigen::MatrixXd X = solve(E);
-      for (int t = 0; t < nb; ++t)
-        for (int b = 0; b < k; ++b) S(b, a0 + t) = X(indices[b], t);
-    }
-    return 0.5 * (S + S.transpose());
-  }
+  return paths_fit && !(cost_dense < cost_paths);
+}
 
-  // Rows of W = D^{-1/2} L^{-1} P E_I bucketed by position: row c holds (a, w_a[c]).
-  std::vector<long long> row_begin(n + 1, 0);
-  for (int c = 0; c < n; ++c) row_begin[c + 1] = row_begin[c] + cnt[c];
-  std::vector<int> row_src(static_cast<size_t>(row_begin[n]));
-  std::vector<double> row_val(static_cast<size_t>(row_begin[n]));
-  std::vector<long long> fill(row_begin.begin(), row_begin.end() - 1);
+// The block by dense solves of the unit vectors, in batches.
+Eigen::MatrixXd inverse_block_by_solves(const SparseCholesky& chol, int n, const std::vector<int>& indices) {
+  const int k = static_cast<int>(indices.size());
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(k, k);
+  const int batch = 32;
+  for (int a0 = 0; a0 < k; a0 += batch) {
+    int nb = std::min(batch, k - a0);
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, nb);
+    for (int t = 0; t < nb; ++t) E(indices[a0 + t], t) = 1.0;
+    Eigen::MatrixXd X = chol.solve(E);
+    for (int t = 0; t < nb; ++t)
+      for (int b = 0; b < k; ++b) S(b, a0 + t) = X(indices[b], t);
+  }
+  return 0.5 * (S + S.transpose());
+}
+
+// The rows of W = D^{-1/2} L^{-1} P E_I in compressed form: row c holds the pairs (a, w_a[c]) at
+// begin[c]..begin[c+1].
+struct PathRows {
+  std::vector<long long> begin;
+  std::vector<int> src;
+  std::vector<double> val;
+};
+
+PathRows path_rows(const FactorWalk& walk, const std::vector<int>& indices, const std::vector<int>& cnt) {
+  const int n = walk.n;
+  PathRows W;
+  W.begin.assign(n + 1, 0);
+  for (int c = 0; c < n; ++c) W.begin[c + 1] = W.begin[c] + cnt[c];
+  W.src.resize(static_cast<size_t>(W.begin[n]));
+  W.val.resize(static_cast<size_t>(W.begin[n]));
+  std::vector<long long> fill(W.begin.begin(), W.begin.end() - 1);
   std::vector<double> work(n, 0.0);
   std::vector<int> path;
   std::vector<double> vals;
-  for (int a = 0; a < k; ++a) {
+  for (int a = 0; a < static_cast<int>(indices.size()); ++a) {
     walk.forward(walk.position[indices[a]], work, path, vals);
     for (size_t t = 0; t < path.size(); ++t) {
       int c = path[t];
       long long slot = fill[c]++;
-      row_src[slot] = a;
-      row_val[slot] = vals[t] / std::sqrt(walk.pivot[c]);
+      W.src[slot] = a;
+      W.val[slot] = vals[t] / std::sqrt(walk.pivot[c]);
     }
   }
-  // S = sum_c W[c,:]^T W[c,:]; crowded rows (the top separators every path crosses) go through
-  // a dense rank update, the others pair by pair. Lower triangle only, mirrored at the end.
+  return W;
+}
+
+// S = sum_c W[c,:]^T W[c,:]; crowded rows (the top separators every path crosses) go through
+// a dense rank update, the others pair by pair. Lower triangle only, mirrored at the end.
+Eigen::MatrixXd gram_of_rows(const PathRows& W, int n, int k) {
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(k, k);
   const int dense_row_min = std::max(16, k / 4);
   const int block_rows = 128;
   Eigen::MatrixXd block = Eigen::MatrixXd::Zero(k, block_rows);
@@ -383,22 +421,43 @@ Eigen::MatrixXd SparseCholesky::inverse_block(const std::vector<int>& indices) {
     in_block = 0;
   };
   for (int c = 0; c < n; ++c) {
-    const long long b0 = row_begin[c], b1 = row_begin[c + 1];
+    const long long b0 = W.begin[c], b1 = W.begin[c + 1];
     if (b1 == b0) continue;
     if (b1 - b0 >= dense_row_min) {
-      for (long long e = b0; e < b1; ++e) block(row_src[e], in_block) = row_val[e];
+      for (long long e = b0; e < b1; ++e) block(W.src[e], in_block) = W.val[e];
       if (++in_block == block_rows) flush();
       continue;
     }
     for (long long e = b0; e < b1; ++e)
       for (long long f = b0; f < b1; ++f) {
-        int ra = row_src[e], rb = row_src[f];
-        if (ra >= rb) S(ra, rb) += row_val[e] * row_val[f];
+        int ra = W.src[e], rb = W.src[f];
+        if (ra >= rb) S(ra, rb) += W.val[e] * W.val[f];
       }
   }
   flush();
   S.triangularView<Eigen::StrictlyUpper>() = S.transpose();
   return S;
+}
+
+}  // namespace
+
+Eigen::MatrixXd SparseCholesky::inverse_block(const std::vector<int>& indices) {
+  Impl& m = *impl_;
+  if (!m.ok) throw SolverError("sparse Cholesky: inverse_block without a successful factorization");
+  const int n = static_cast<int>(m.n);
+  const int k = static_cast<int>(indices.size());
+  for (int a = 0; a < k; ++a)
+    if (indices[a] < 0 || indices[a] >= n) throw SolverError("inverse_block: index out of range");
+  if (k == 0) return Eigen::MatrixXd(0, 0);
+#ifdef LQ_HAVE_CHOLMOD
+  FactorWalk walk = backend_ == Backend::Cholmod ? m.cholmod_walk() : m.eigen_walk();
+#else
+  FactorWalk walk = m.eigen_walk();
+#endif
+  walk.derive_tree();
+  const std::vector<int> cnt = path_counts(walk, indices);
+  if (!paths_are_cheaper(walk, cnt, k)) return inverse_block_by_solves(*this, n, indices);
+  return gram_of_rows(path_rows(walk, indices, cnt), n, k);
 }
 
 }  // namespace lq
