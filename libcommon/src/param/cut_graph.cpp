@@ -36,12 +36,12 @@ std::vector<int> vertex_holonomy(const TriMesh& mesh, const std::vector<int>& pe
   return hol;
 }
 
-CutGraph cut_graph(const TriMesh& mesh, const std::vector<char>& singular,
-                   const std::vector<int>& period_jump) {
-  const size_t nv = mesh.n_vertices(), ne = mesh.n_edges(), nf = mesh.n_faces();
-  if (singular.size() != nv)
+namespace {
+
+void check_holonomy(const TriMesh& mesh, const std::vector<char>& singular, const std::vector<int>& period_jump) {
+  if (singular.size() != mesh.n_vertices())
     throw InputError("cut_graph: " + std::to_string(singular.size()) +
-                     " singularity flags for a mesh of " + std::to_string(nv) + " vertices");
+                     " singularity flags for a mesh of " + std::to_string(mesh.n_vertices()) + " vertices");
   const std::vector<int> hol = vertex_holonomy(mesh, period_jump);
   for (auto v : mesh.vertices())
     if (hol[v.idx()] != 0 && !singular[v.idx()])
@@ -49,16 +49,12 @@ CutGraph cut_graph(const TriMesh& mesh, const std::vector<char>& singular,
                        " has a nonzero period-jump holonomy (" + std::to_string(hol[v.idx()]) +
                        " quarter turns) but is not listed as a singularity: the singularities do "
                        "not belong to these period jumps");
+}
 
-  CutGraph cg;
-  cg.cut.assign(ne, 1);
-  cg.face_rotation.assign(nf, 0);
-  cg.combed_jump.assign(ne, 0);
-  cg.face_component.assign(nf, -1);
-
-  // Dual spanning forest by breadth-first search; crossing edge e combs the new face so that
-  // p'_e = p_e - r_left + r_right = 0 (see cut_graph.h).
-  std::vector<char> reached(nf, 0);
+// Dual spanning forest by breadth-first search; crossing edge e combs the new face so that
+// p'_e = p_e - r_left + r_right = 0 (see cut_graph.h). Tree edges leave the cut.
+void comb_spanning_forest(const TriMesh& mesh, const std::vector<int>& period_jump, CutGraph& cg) {
+  std::vector<char> reached(mesh.n_faces(), 0);
   std::deque<FaceHandle> queue;
   for (auto seed : mesh.faces()) {
     if (reached[seed.idx()]) continue;
@@ -85,10 +81,12 @@ CutGraph cut_graph(const TriMesh& mesh, const std::vector<char>& singular,
       }
     }
   }
+}
 
-  // Prune dangling branches: a non-singular interior vertex touched by a single cut edge does
-  // not need the cut. Boundary edges are never pruned.
-  std::vector<int> degree(nv, 0);
+// Prune dangling branches: a non-singular interior vertex touched by a single cut edge does
+// not need the cut. Boundary edges are never pruned.
+void prune_dangling_branches(const TriMesh& mesh, const std::vector<char>& singular, CutGraph& cg) {
+  std::vector<int> degree(mesh.n_vertices(), 0);
   for (auto e : mesh.edges())
     if (cg.cut[e.idx()]) {
       ++degree[mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx()];
@@ -111,7 +109,9 @@ CutGraph cut_graph(const TriMesh& mesh, const std::vector<char>& singular,
       break;
     }
   }
+}
 
+void set_combed_jumps(const TriMesh& mesh, const std::vector<int>& period_jump, CutGraph& cg) {
   for (auto e : mesh.edges()) {
     if (mesh.is_boundary(e)) continue;
     const FaceHandle l = mesh.face_handle(mesh.halfedge_handle(e, 0));
@@ -124,6 +124,21 @@ CutGraph cut_graph(const TriMesh& mesh, const std::vector<char>& singular,
                         std::to_string(e.idx()));
     cg.combed_jump[e.idx()] = cg.cut[e.idx()] ? q : 0;
   }
+}
+
+}  // namespace
+
+CutGraph cut_graph(const TriMesh& mesh, const std::vector<char>& singular,
+                   const std::vector<int>& period_jump) {
+  check_holonomy(mesh, singular, period_jump);
+  CutGraph cg;
+  cg.cut.assign(mesh.n_edges(), 1);
+  cg.face_rotation.assign(mesh.n_faces(), 0);
+  cg.combed_jump.assign(mesh.n_edges(), 0);
+  cg.face_component.assign(mesh.n_faces(), -1);
+  comb_spanning_forest(mesh, period_jump, cg);
+  prune_dangling_branches(mesh, singular, cg);
+  set_combed_jumps(mesh, period_jump, cg);
   return cg;
 }
 

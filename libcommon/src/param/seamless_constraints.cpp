@@ -140,6 +140,107 @@ class Builder {
   std::vector<int> equality_feature_;  // the feature edge of each equality, -1 for the boundary
 };
 
+// The rows of C under construction.
+struct Rows {
+  std::vector<Eigen::Triplet<double>> trip;
+  int row = 0;
+};
+
+// Transitions: x_B[a] − (R^q x_A)[a] − t[a] = 0, with the integer translation t of each chain.
+void add_transitions(SeamlessConstraints& sc, int nc, Rows& rows) {
+  for (size_t t = 0; t < sc.chains.size(); ++t) {
+    const SeamChain& ch = sc.chains[t];
+    const int tv = 2 * nc + 2 * int(t);
+    for (const auto& [A, B] : ch.copies)
+      for (int a = 0; a < 2; ++a) {
+        int axis;
+        double sign;
+        rotation_entry(ch.rotation, a, axis, sign);
+        rows.trip.emplace_back(rows.row, 2 * B + a, 1.0);
+        rows.trip.emplace_back(rows.row, 2 * A + axis, -sign);
+        rows.trip.emplace_back(rows.row, tv + a, -1.0);
+        ++rows.row;
+      }
+    sc.integer_variables.push_back(tv);
+    sc.integer_variables.push_back(tv + 1);
+  }
+}
+
+// Iso-lines along boundary and feature edges (each seen from its inner face).
+void add_iso_lines(Builder& bld, const TriMesh& mesh, const std::vector<int>& feature_edges,
+                   bool align_boundary) {
+  if (align_boundary)
+    for (auto e : mesh.edges()) {
+      if (!mesh.is_boundary(e)) continue;
+      HalfedgeHandle h = mesh.halfedge_handle(e, 0);
+      if (mesh.is_boundary(h)) h = mesh.opposite_halfedge_handle(h);
+      bld.add_iso_edge(e, mesh.face_handle(h));
+    }
+  for (int ei : feature_edges) {
+    const EdgeHandle e(ei);
+    HalfedgeHandle h = mesh.halfedge_handle(e, 0);
+    if (mesh.is_boundary(h)) h = mesh.opposite_halfedge_handle(h);
+    bld.add_iso_edge(e, mesh.face_handle(h), ei);
+  }
+}
+
+void add_iso_rows(const Builder& bld, SeamlessConstraints& sc, Rows& rows) {
+  sc.row_feature_edge.assign(rows.row, -1);
+  for (size_t k = 0; k < bld.equalities_.size(); ++k) {
+    rows.trip.emplace_back(rows.row, bld.equalities_[k].first, 1.0);
+    rows.trip.emplace_back(rows.row, bld.equalities_[k].second, -1.0);
+    sc.row_feature_edge.push_back(bld.equality_feature_[k]);
+    ++rows.row;
+  }
+}
+
+// Which copy-coordinate classes must be integer: iso-lines and singular copies. One variable
+// per class is handed to the solver; the equalities carry integrality to the rest.
+std::vector<char> integer_classes(Builder& bld, const TriMesh& mesh, const CutMesh& cut,
+                                  const std::vector<char>& singular, SeamlessConstraints& sc) {
+  const int nc = cut.copies();
+  std::vector<char> needs_integer(2 * nc, 0);
+  for (int k = 0; k < 2 * nc; ++k)
+    if (bld.in_iso_[k]) {
+      needs_integer[bld.iso_.find(k)] = 1;
+      sc.integer_coordinates.push_back(k);
+    }
+  std::vector<int> first_copy(mesh.n_vertices(), -1);
+  for (int c = nc - 1; c >= 0; --c) first_copy[cut.copy_vertex[c]] = c;
+  for (int c = 0; c < nc; ++c)
+    if (singular[cut.copy_vertex[c]])
+      for (int a = 0; a < 2; ++a) {
+        sc.integer_coordinates.push_back(2 * c + a);
+        if (first_copy[cut.copy_vertex[c]] == c) needs_integer[bld.iso_.find(2 * c + a)] = 1;
+      }
+  return needs_integer;
+}
+
+// Gauge, per connected component: integer translations are symmetries of the problem, so
+// pinning a coordinate that must be integer anyway at 0 loses nothing. Returns the pinned
+// coordinates of each component (−1 for none).
+std::vector<std::array<int, 2>> gauge_pins(const Builder& bld, const TriMesh& mesh, const CutGraph& graph,
+                                           const CutMesh& cut, const std::vector<char>& singular) {
+  const int nc = cut.copies();
+  std::vector<int> copy_component(nc, -1);
+  for (auto f : mesh.faces())
+    for (int k = 0; k < 3; ++k) copy_component[cut.corner_copy[3 * f.idx() + k]] = graph.face_component[f.idx()];
+  std::vector<std::array<int, 2>> pin(graph.components, {-1, -1});
+  for (int c = 0; c < nc; ++c) {  // singular copies first
+    auto& p = pin[copy_component[c]];
+    if (p[0] < 0 && singular[cut.copy_vertex[c]]) p = {2 * c, 2 * c + 1};
+  }
+  for (int k = 0; k < 2 * nc; ++k) {  // then iso-line coordinates
+    auto& p = pin[copy_component[k / 2]];
+    if (p[k % 2] < 0 && bld.in_iso_[k]) p[k % 2] = k;
+  }
+  for (int k = 0; k < 2 * nc; ++k) {  // then anything: removes the translation null space
+    auto& p = pin[copy_component[k / 2]];
+    if (p[k % 2] < 0) p[k % 2] = k;
+  }
+  return pin;
+}
+
 }  // namespace
 
 Eigen::Vector2d rotate_quarters(const Eigen::Vector2d& uv, int q) {
@@ -162,98 +263,26 @@ SeamlessConstraints seamless_constraints(const TriMesh& mesh, const CutGraph& gr
   const int nc = cut.copies();
   sc.n_variables = 2 * Eigen::Index(nc) + 2 * Eigen::Index(sc.chains.size());
 
-  std::vector<Eigen::Triplet<double>> trip;
-  int row = 0;
-  // Transitions: x_B[a] − (R^q x_A)[a] − t[a] = 0.
-  for (size_t t = 0; t < sc.chains.size(); ++t) {
-    const SeamChain& ch = sc.chains[t];
-    const int tv = 2 * nc + 2 * int(t);
-    for (const auto& [A, B] : ch.copies)
-      for (int a = 0; a < 2; ++a) {
-        int axis;
-        double sign;
-        rotation_entry(ch.rotation, a, axis, sign);
-        trip.emplace_back(row, 2 * B + a, 1.0);
-        trip.emplace_back(row, 2 * A + axis, -sign);
-        trip.emplace_back(row, tv + a, -1.0);
-        ++row;
-      }
-    sc.integer_variables.push_back(tv);
-    sc.integer_variables.push_back(tv + 1);
-  }
-
-  // Iso-lines along boundary and feature edges.
-  if (align_boundary)
-    for (auto e : mesh.edges()) {
-      if (!mesh.is_boundary(e)) continue;
-      HalfedgeHandle h = mesh.halfedge_handle(e, 0);
-      if (mesh.is_boundary(h)) h = mesh.opposite_halfedge_handle(h);
-      bld.add_iso_edge(e, mesh.face_handle(h));
-    }
-  for (int ei : feature_edges) {
-    const EdgeHandle e(ei);
-    HalfedgeHandle h = mesh.halfedge_handle(e, 0);
-    if (mesh.is_boundary(h)) h = mesh.opposite_halfedge_handle(h);
-    bld.add_iso_edge(e, mesh.face_handle(h), ei);
-  }
-  sc.row_feature_edge.assign(row, -1);
-  for (size_t k = 0; k < bld.equalities_.size(); ++k) {
-    trip.emplace_back(row, bld.equalities_[k].first, 1.0);
-    trip.emplace_back(row, bld.equalities_[k].second, -1.0);
-    sc.row_feature_edge.push_back(bld.equality_feature_[k]);
-    ++row;
-  }
-
-  // Which copy-coordinate classes must be integer: iso-lines and singular copies. One variable
-  // per class is handed to the solver; the equalities carry integrality to the rest.
-  std::vector<char> needs_integer(2 * nc, 0);
-  for (int k = 0; k < 2 * nc; ++k)
-    if (bld.in_iso_[k]) {
-      needs_integer[bld.iso_.find(k)] = 1;
-      sc.integer_coordinates.push_back(k);
-    }
-  std::vector<int> first_copy(mesh.n_vertices(), -1);
-  for (int c = nc - 1; c >= 0; --c) first_copy[cut.copy_vertex[c]] = c;
-  for (int c = 0; c < nc; ++c)
-    if (singular[cut.copy_vertex[c]])
-      for (int a = 0; a < 2; ++a) {
-        sc.integer_coordinates.push_back(2 * c + a);
-        if (first_copy[cut.copy_vertex[c]] == c) needs_integer[bld.iso_.find(2 * c + a)] = 1;
-      }
-
-  // Gauge, per connected component: integer translations are symmetries of the problem, so
-  // pinning a coordinate that must be integer anyway at 0 loses nothing.
-  std::vector<int> copy_component(nc, -1);
-  for (auto f : mesh.faces())
-    for (int k = 0; k < 3; ++k) copy_component[cut.corner_copy[3 * f.idx() + k]] = graph.face_component[f.idx()];
-  std::vector<std::array<int, 2>> pin(graph.components, {-1, -1});
-  for (int c = 0; c < nc; ++c) {  // singular copies first
-    auto& p = pin[copy_component[c]];
-    if (p[0] < 0 && singular[cut.copy_vertex[c]]) p = {2 * c, 2 * c + 1};
-  }
-  for (int k = 0; k < 2 * nc; ++k) {  // then iso-line coordinates
-    auto& p = pin[copy_component[k / 2]];
-    if (p[k % 2] < 0 && bld.in_iso_[k]) p[k % 2] = k;
-  }
-  for (int k = 0; k < 2 * nc; ++k) {  // then anything: removes the translation null space
-    auto& p = pin[copy_component[k / 2]];
-    if (p[k % 2] < 0) p[k % 2] = k;
-  }
-  for (const auto& p : pin)
+  Rows rows;
+  add_transitions(sc, nc, rows);
+  add_iso_lines(bld, mesh, feature_edges, align_boundary);
+  add_iso_rows(bld, sc, rows);
+  std::vector<char> needs_integer = integer_classes(bld, mesh, cut, singular, sc);
+  for (const auto& p : gauge_pins(bld, mesh, graph, cut, singular))
     for (int k : p) {
       if (k < 0) continue;
       sc.pinned.push_back(k);
       needs_integer[bld.iso_.find(k)] = 0;
-      trip.emplace_back(row++, k, 1.0);
+      rows.trip.emplace_back(rows.row++, k, 1.0);
     }
   for (int k = 0; k < 2 * nc; ++k)
     if (needs_integer[k]) sc.integer_variables.push_back(k);
   std::sort(sc.integer_variables.begin(), sc.integer_variables.end());
 
-  sc.row_feature_edge.resize(row, -1);
-  sc.C.resize(row, sc.n_variables);
-  sc.C.setFromTriplets(trip.begin(), trip.end());
-  sc.d.setZero(row);
+  sc.row_feature_edge.resize(rows.row, -1);
+  sc.C.resize(rows.row, sc.n_variables);
+  sc.C.setFromTriplets(rows.trip.begin(), rows.trip.end());
+  sc.d.setZero(rows.row);
   return sc;
 }
 
