@@ -14,6 +14,8 @@
 #include "lq/util/errors.h"
 
 namespace {
+using namespace lq;
+
 // The run's own figures that show a result the later stages cannot turn into a clean quad mesh.
 std::vector<std::string> field_problems(const lq::FieldStats& st) {
   std::vector<std::string> out;
@@ -29,30 +31,30 @@ std::vector<std::string> field_problems(const lq::FieldStats& st) {
                   " model units)");
   return out;
 }
-}  // namespace
 
-int main(int argc, char** argv) {
-  using namespace lq;
-  cli::ToolContext ctx("lq-field", {argv, argv + argc});
-  CLI::App app{"Cross field in the filtered tangent planes, with integer period jumps and singularities "
-               "(paper §4). Reads a normals stage file (lq.normals/1), writes OUT (lq.field/1) and its .json sidecar."};
+// The command line: the options bound to FieldOptions and the choices kept as given.
+struct FieldCli {
   std::string input, output, weights = "uniform", alignment = "none", solver = "miq", features;
   // Each option is bound to its FieldOptions member, so the default --help shows is the struct's.
-  FieldOptions options;
-  AlignmentOptions& a = options.alignment;
+  lq::FieldOptions options;
   double sigma = -1;
   bool ascii = false, strict = false, no_boundary = false;
-  app.add_option("input", input, "Normals stage file NAME.normals.ply (from lq-normals)")->required();
-  app.add_option("-o,--output", output, "Output stage file, e.g. NAME.field.ply")->required();
-  app.add_option("--weights", weights, "Smoothness weights: uniform (default, as in the paper) or cotan "
+};
+
+void add_options(CLI::App& app, FieldCli& c) {
+  lq::AlignmentOptions& a = c.options.alignment;
+  lq::FieldOptions& options = c.options;
+  app.add_option("input", c.input, "Normals stage file NAME.normals.ply (from lq-normals)")->required();
+  app.add_option("-o,--output", c.output, "Output stage file, e.g. NAME.field.ply")->required();
+  app.add_option("--weights", c.weights, "Smoothness weights: uniform (default, as in the paper) or cotan "
                                        "(projected dual cotangent weights, §4.2)")
       ->check(CLI::IsMember({"uniform", "cotan"}));
-  app.add_option("--alignment", alignment,
+  app.add_option("--alignment", c.alignment,
                  "Alignment constraints (§4.3): none (default; boundaries still align), curvature, features or both")
       ->check(CLI::IsMember({"none", "curvature", "features", "both"}));
   app.add_option("--feature-angle", a.feature_angle_deg, "Sharp feature edges: dihedral angle above this, degrees")
       ->capture_default_str();
-  app.add_option("--feature-edges", features,
+  app.add_option("--feature-edges", c.features,
                  "File of feature edges, one '<vertex> <vertex>' pair (0-based) a line; replaces the dihedral test");
   app.add_option("--anisotropy", a.anisotropy_threshold,
                  "Curvature alignment where |k1-k2|/(|k1|+|k2|) of the shape operator is at least this, in [0,1]")
@@ -73,8 +75,8 @@ int main(int argc, char** argv) {
                  "Cancel opposite-sign cone pairs closer than this many s (target edge length from the input's "
                  "sidecar); 0 = off")
       ->capture_default_str()->check(cli::non_negative());
-  app.add_flag("--no-boundary-alignment", no_boundary, "Do not align the crosses of boundary faces to the boundary");
-  app.add_option("--solver", solver, "miq (default: mixed-integer, greedy rounding, the paper's) or smoothest "
+  app.add_flag("--no-boundary-alignment", c.no_boundary, "Do not align the crosses of boundary faces to the boundary");
+  app.add_option("--solver", c.solver, "miq (default: mixed-integer, greedy rounding, the paper's) or smoothest "
                                      "(globally smoothest field, Knöppel et al. 2013, jumps by rounding; faster)")
       ->check(CLI::IsMember({"miq", "smoothest"}));
   app.add_option("--round-per-step", options.rounding.variables_per_step, "MIQ: period jumps rounded per greedy step")
@@ -83,76 +85,108 @@ int main(int argc, char** argv) {
                  "MIQ: each greedy step also rounds the next period jumps (greedy order) whose value is within "
                  "this of an integer, in [0, 0.5], e.g. 0.1; 0 = one greedy pick per step (classic MIQ)")
       ->capture_default_str();
-  app.add_option("--sigma", sigma, "σ of the normals, model units (default: read from the input's sidecar)")->check(cli::non_negative());
-  app.add_flag("--strict", strict, "Fail (exit 1) if at σ = 0 the index sum differs from the Euler characteristic");
-  app.add_flag("--ascii", ascii, "Write ASCII PLY instead of binary little-endian");
-  cli::add_common_flags(app, ctx);
+  app.add_option("--sigma", c.sigma, "σ of the normals, model units (default: read from the input's sidecar)")->check(cli::non_negative());
+  app.add_flag("--strict", c.strict, "Fail (exit 1) if at σ = 0 the index sum differs from the Euler characteristic");
+  app.add_flag("--ascii", c.ascii, "Write ASCII PLY instead of binary little-endian");
+}
 
-  return cli::run_tool(app, argc, argv, ctx, [&] {
-    formats::check_writable(output);
-    if (!(a.feature_angle_deg > 0 && a.feature_angle_deg < 180)) throw InputError("--feature-angle must be in (0, 180)");
-    if (!(a.anisotropy_threshold >= 0 && a.anisotropy_threshold <= 1)) throw InputError("--anisotropy must be in [0, 1]");
-    if (options.rounding.variables_per_step < 1) throw InputError("--round-per-step must be at least 1");
-    if (!(options.rounding.multiple_rounding_threshold >= 0 && options.rounding.multiple_rounding_threshold <= 0.5))
-      throw InputError("--multiple-rounding must be in [0, 0.5]");
-    if (!(options.cone_spacing >= 0) || !std::isfinite(options.cone_spacing)) throw InputError("--cone-spacing must be >= 0");
+void check_options(const FieldCli& c) {
+  const lq::AlignmentOptions& a = c.options.alignment;
+  const lq::FieldOptions& options = c.options;
+  if (!(a.feature_angle_deg > 0 && a.feature_angle_deg < 180)) throw InputError("--feature-angle must be in (0, 180)");
+  if (!(a.anisotropy_threshold >= 0 && a.anisotropy_threshold <= 1)) throw InputError("--anisotropy must be in [0, 1]");
+  if (options.rounding.variables_per_step < 1) throw InputError("--round-per-step must be at least 1");
+  if (!(options.rounding.multiple_rounding_threshold >= 0 && options.rounding.multiple_rounding_threshold <= 0.5))
+    throw InputError("--multiple-rounding must be in [0, 0.5]");
+  if (!(options.cone_spacing >= 0) || !std::isfinite(options.cone_spacing)) throw InputError("--cone-spacing must be >= 0");
+}
 
-    ctx.current_file = input;
-    const formats::NormalsStage in = formats::read_normals_stage(input, ctx.warning_sink());
-    const TriMesh& mesh = in.mesh;
-    const Eigen::MatrixX3d& normals = in.normals;
-    const nlohmann::json up = in.source.parameters();
-    if (sigma < 0) sigma = up.value("sigma", 0.0);
-
-    options.weights = weights == "cotan" ? FieldWeights::cotan : FieldWeights::uniform;
-    options.solver = solver == "smoothest" ? FieldSolver::smoothest : FieldSolver::miq;
-    options.sigma = sigma;
-    options.edge_length = up.value("target_edge_length", 0.0);
-    a.mode = alignment == "curvature" ? FieldAlignment::curvature
-             : alignment == "features" ? FieldAlignment::features
-             : alignment == "both"     ? FieldAlignment::both
+// The field options of the choices given as names, σ and s from the normals' sidecar, and the
+// feature edge file when there is one.
+void resolve_options(FieldCli& c, const nlohmann::json& up, lq::cli::ToolContext& ctx) {
+  using namespace lq;
+  FieldOptions& options = c.options;
+  AlignmentOptions& a = options.alignment;
+  if (c.sigma < 0) c.sigma = up.value("sigma", 0.0);
+  options.weights = c.weights == "cotan" ? FieldWeights::cotan : FieldWeights::uniform;
+  options.solver = c.solver == "smoothest" ? FieldSolver::smoothest : FieldSolver::miq;
+  options.sigma = c.sigma;
+  options.edge_length = up.value("target_edge_length", 0.0);
+  a.mode = c.alignment == "curvature" ? FieldAlignment::curvature
+           : c.alignment == "features" ? FieldAlignment::features
+           : c.alignment == "both"     ? FieldAlignment::both
                                        : FieldAlignment::none;
-    a.boundary = !no_boundary;
-    if (!features.empty()) {
-      const cli::CurrentFile reading(ctx, features);
-      a.feature_edges = formats::read_edge_list(features);
-      if (a.mode == FieldAlignment::none) a.mode = FieldAlignment::features;
-    }
-    FieldStats stats;
-    const CrossField field = compute_cross_field(mesh, normals, options, ctx.progress(), &stats);
-    if (strict && sigma == 0 && stats.index_sum_quarters != 4 * stats.euler_characteristic)
-      throw SolverError("index sum " + std::to_string(stats.index_sum_quarters / 4.0) +
-                        " differs from the Euler characteristic " + std::to_string(stats.euler_characteristic));
+  a.boundary = !c.no_boundary;
+  if (!c.features.empty()) {
+    const cli::CurrentFile reading(ctx, c.features);
+    a.feature_edges = formats::read_edge_list(c.features);
+    if (a.mode == FieldAlignment::none) a.mode = FieldAlignment::features;
+  }
+}
 
-    const formats::StageFile file = formats::field_stage_file(mesh, normals, in.sizing, field);
+// The sidecar's parameters: the normals' ones forwarded (s, σ, sizing) for later stages, and this run's.
+nlohmann::json field_parameters(const FieldCli& c, const nlohmann::json& up) {
+  const lq::AlignmentOptions& a = c.options.alignment;
+  const lq::FieldOptions& options = c.options;
+  nlohmann::json params = up;
+  params["field"] = {{"weights", c.weights}, {"alignment", c.alignment}, {"feature_angle_deg", a.feature_angle_deg},
+                     {"feature_edges", c.features}, {"anisotropy", a.anisotropy_threshold},
+                     {"min_curvature", a.min_curvature}, {"curvature_radius", a.curvature_radius},
+                     {"curvature_yield_deg", a.curvature_yield_deg},
+                     {"boundary_alignment", !c.no_boundary}, {"solver", c.solver},
+                     {"round_per_step", options.rounding.variables_per_step},
+                     {"multiple_rounding", options.rounding.multiple_rounding_threshold}, {"sigma", c.sigma},
+                     {"boundary_sigma", options.boundary_sigma}, {"cone_spacing", options.cone_spacing},
+                     {"strict", c.strict}};
+  return params;
+}
 
-    nlohmann::json params = up;  // forward the normals' parameters (s, σ, sizing) for later stages
-    params["field"] = {{"weights", weights}, {"alignment", alignment}, {"feature_angle_deg", a.feature_angle_deg},
-                       {"feature_edges", features}, {"anisotropy", a.anisotropy_threshold},
-                       {"min_curvature", a.min_curvature}, {"curvature_radius", a.curvature_radius},
-                       {"curvature_yield_deg", a.curvature_yield_deg},
-                       {"boundary_alignment", !no_boundary}, {"solver", solver},
-                       {"round_per_step", options.rounding.variables_per_step},
-                       {"multiple_rounding", options.rounding.multiple_rounding_threshold}, {"sigma", sigma},
-                       {"boundary_sigma", options.boundary_sigma}, {"cone_spacing", options.cone_spacing},
-                       {"strict", strict}};
-    nlohmann::json side = formats::new_sidecar(formats::kFieldSchema.text(), ctx.tool(), ctx.argv(), params);
-    formats::add_input(side, input);
-    if (!features.empty()) formats::add_input(side, features);
-    side["stats"] = formats::field_stats_json(stats);
-    side["stats"]["singularities"] = formats::singularities_json(mesh, field);
-    const std::vector<std::string> problems = field_problems(stats);
-    for (const std::string& m : problems) {
-      if (ctx.quiet) std::cerr << "lq-field: warning: " << m << "\n";  // a broken result says so even with -q
-      ctx.warn(m);
-    }
-    side["stats"]["warnings"] = problems;
-    if (sigma == 0 && stats.index_sum_quarters != 4 * stats.euler_characteristic)
-      ctx.warn("index sum " + std::to_string(stats.index_sum_quarters / 4.0) + " differs from χ = " +
-               std::to_string(stats.euler_characteristic) + " at σ = 0");
-    formats::write_stage(output, file, side, ascii, ctx.warnings());
-    ctx.info(std::to_string(stats.singularities) + " singularities, index sum " +
-             std::to_string(stats.index_sum_quarters / 4.0) + " (χ = " + std::to_string(stats.euler_characteristic) +
-             "), " + std::to_string(stats.seconds_total) + " s");
-  });
+void run(FieldCli& c, lq::cli::ToolContext& ctx) {
+  using namespace lq;
+  formats::check_writable(c.output);
+  check_options(c);
+  ctx.current_file = c.input;
+  const formats::NormalsStage in = formats::read_normals_stage(c.input, ctx.warning_sink());
+  const TriMesh& mesh = in.mesh;
+  const nlohmann::json up = in.source.parameters();
+  resolve_options(c, up, ctx);
+  FieldStats stats;
+  const CrossField field = compute_cross_field(mesh, in.normals, c.options, ctx.progress(), &stats);
+  const bool index_mismatch = c.sigma == 0 && stats.index_sum_quarters != 4 * stats.euler_characteristic;
+  if (c.strict && index_mismatch)
+    throw SolverError("index sum " + std::to_string(stats.index_sum_quarters / 4.0) +
+                      " differs from the Euler characteristic " + std::to_string(stats.euler_characteristic));
+
+  const formats::StageFile file = formats::field_stage_file(mesh, in.normals, in.sizing, field);
+  nlohmann::json side = formats::new_sidecar(formats::kFieldSchema.text(), ctx.tool(), ctx.argv(), field_parameters(c, up));
+  formats::add_input(side, c.input);
+  if (!c.features.empty()) formats::add_input(side, c.features);
+  side["stats"] = formats::field_stats_json(stats);
+  side["stats"]["singularities"] = formats::singularities_json(mesh, field);
+  const std::vector<std::string> problems = field_problems(stats);
+  for (const std::string& m : problems) {
+    if (ctx.quiet) std::cerr << "lq-field: warning: " << m << "\n";  // a broken result says so even with -q
+    ctx.warn(m);
+  }
+  side["stats"]["warnings"] = problems;
+  if (index_mismatch)
+    ctx.warn("index sum " + std::to_string(stats.index_sum_quarters / 4.0) + " differs from χ = " +
+             std::to_string(stats.euler_characteristic) + " at σ = 0");
+  formats::write_stage(c.output, file, side, c.ascii, ctx.warnings());
+  ctx.info(std::to_string(stats.singularities) + " singularities, index sum " +
+           std::to_string(stats.index_sum_quarters / 4.0) + " (χ = " + std::to_string(stats.euler_characteristic) +
+           "), " + std::to_string(stats.seconds_total) + " s");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace lq;
+  cli::ToolContext ctx("lq-field", {argv, argv + argc});
+  CLI::App app{"Cross field in the filtered tangent planes, with integer period jumps and singularities "
+               "(paper §4). Reads a normals stage file (lq.normals/1), writes OUT (lq.field/1) and its .json sidecar."};
+  FieldCli c;
+  add_options(app, c);
+  cli::add_common_flags(app, ctx);
+  return cli::run_tool(app, argc, argv, ctx, [&] { run(c, ctx); });
 }
