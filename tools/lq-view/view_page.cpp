@@ -224,103 +224,114 @@ ViewAssets load_assets(const std::string& three_dir) {
   return a;
 }
 
-std::string view_page(const ViewInputs& in, const ViewAssets& assets, const WarningSink& warn,
-                      std::string& current_file) {
-  if (in.input.empty() && in.normals.empty() && in.field.empty() && in.param.empty() && in.quads.empty())
-    throw InputError("nothing to show: give --input, --normals, --field, --param or --quads");
-  if (in.max_glyphs < 1) throw InputError("--max-glyphs must be at least 1");
+namespace {
 
+// The layers read so far: the mesh they share, their JSON and the normals layer's normals.
+struct Layers {
   BaseMesh base;
   json layers = json::object();
   Eigen::MatrixXd normals;  // of the normals layer, if given
-  if (!in.input.empty()) {
-    current_file = in.input;
-    const formats::InputMesh mesh = formats::read_mesh(in.input, {}, warn);
-    const formats::StageFile file("", mesh.mesh);
-    check_same_mesh(base, file, in.input);
-    layers["input"] = {{"path", in.input}};
+};
+
+void add_input_layer(Layers& L, const std::string& path, const WarningSink& warn) {
+  const formats::InputMesh mesh = formats::read_mesh(path, {}, warn);
+  const formats::StageFile file("", mesh.mesh);
+  check_same_mesh(L.base, file, path);
+  L.layers["input"] = {{"path", path}};
+}
+
+void add_normals_layer(Layers& L, const std::string& path, const WarningSink& warn) {
+  const formats::NormalsStage s = formats::read_normals_stage(path, warn);
+  check_same_mesh(L.base, s.source.file, path);
+  json j = layer_header(path, s.source.sidecar);
+  L.normals = s.normals;
+  j["normals"] = encode_f32(L.normals);
+  L.layers["normals"] = j;
+}
+
+void add_field_layer(Layers& L, const std::string& path, const WarningSink& warn) {
+  const formats::FieldStage s = formats::read_field_stage(path, warn);
+  check_same_mesh(L.base, s.source.file, path);
+  json j = layer_header(path, s.source.sidecar);
+  j["cross"] = encode_f32(s.field.reference);
+  // The second arm is n̂ × w₀ in the filtered tangent plane. Forwarded normals equal to the
+  // normals layer's are not sent twice.
+  if (L.normals.size() == 0 || L.normals != s.field.normals) j["normals"] = encode_f32(s.field.normals);
+  Eigen::VectorXd index = Eigen::VectorXd::Zero(Eigen::Index(s.mesh.n_vertices()));
+  for (const Singularity& v : s.field.singularities) index[v.vertex] = v.quarters;
+  j["index"] = encode_column<std::int8_t>(index);
+  L.layers["field"] = j;
+}
+
+void add_param_layer(Layers& L, const std::string& path, const WarningSink& warn) {
+  const formats::ParamStage s = formats::read_param_stage(path, warn);
+  check_same_mesh(L.base, s.source.file, path);
+  json j = layer_header(path, s.source.sidecar);
+  j["uv"] = encode_f32(s.param.corner_uv);
+  j["flipped"] = encode_column<std::uint8_t>(as_column(s.param.flipped));
+  const Eigen::MatrixXi seams = seam_edges(s.mesh, s.param);
+  if (seams.rows()) j["seams"] = encode_u32(seams);
+  L.layers["param"] = j;
+}
+
+// The quad mesh (any polygon mesh) and the stats of its sidecar, when there is one.
+void add_quads_layer(Layers& L, const std::string& path, const WarningSink& warn) {
+  const formats::PolygonSoup soup = formats::read_polygon_soup(path);
+  if (soup.points.empty() || soup.n_faces() == 0) throw InputError("quad mesh has no faces");
+  std::vector<float> P;
+  P.reserve(soup.points.size() * 3);
+  for (const auto& p : soup.points) P.insert(P.end(), {float(p.x()), float(p.y()), float(p.z())});
+  std::vector<std::uint32_t> offsets(soup.face_offsets.begin(), soup.face_offsets.end()), idx;
+  idx.reserve(soup.face_indices.size());
+  for (size_t k = 0; k < soup.face_indices.size(); ++k) {
+    const std::int64_t i = soup.face_indices[k];
+    if (i < 0 || size_t(i) >= soup.points.size())
+      throw InputError("face index " + std::to_string(i + soup.index_base) + " out of range (" +
+                       std::to_string(soup.points.size()) + " vertices)");
+    idx.push_back(std::uint32_t(i));
   }
-  if (!in.normals.empty()) {
-    current_file = in.normals;
-    const formats::NormalsStage s = formats::read_normals_stage(in.normals, warn);
-    check_same_mesh(base, s.source.file, in.normals);
-    json j = layer_header(in.normals, s.source.sidecar);
-    normals = s.normals;
-    j["normals"] = encode_f32(normals);
-    layers["normals"] = j;
-  }
-  if (!in.field.empty()) {
-    current_file = in.field;
-    const formats::FieldStage s = formats::read_field_stage(in.field, warn);
-    check_same_mesh(base, s.source.file, in.field);
-    json j = layer_header(in.field, s.source.sidecar);
-    j["cross"] = encode_f32(s.field.reference);
-    // The second arm is n̂ × w₀ in the filtered tangent plane. Forwarded normals equal to the
-    // normals layer's are not sent twice.
-    if (normals.size() == 0 || normals != s.field.normals) j["normals"] = encode_f32(s.field.normals);
-    Eigen::VectorXd index = Eigen::VectorXd::Zero(Eigen::Index(s.mesh.n_vertices()));
-    for (const Singularity& v : s.field.singularities) index[v.vertex] = v.quarters;
-    j["index"] = encode_column<std::int8_t>(index);
-    layers["field"] = j;
-  }
-  if (!in.param.empty()) {
-    current_file = in.param;
-    const formats::ParamStage s = formats::read_param_stage(in.param, warn);
-    check_same_mesh(base, s.source.file, in.param);
-    json j = layer_header(in.param, s.source.sidecar);
-    j["uv"] = encode_f32(s.param.corner_uv);
-    j["flipped"] = encode_column<std::uint8_t>(as_column(s.param.flipped));
-    const Eigen::MatrixXi seams = seam_edges(s.mesh, s.param);
-    if (seams.rows()) j["seams"] = encode_u32(seams);
-    layers["param"] = j;
-  }
-  if (base.present() && !layers.contains("input")) layers["input"] = {{"path", base.from}};
-  if (!in.quads.empty()) {
-    current_file = in.quads;
-    const formats::PolygonSoup soup = formats::read_polygon_soup(in.quads);
-    if (soup.points.empty() || soup.n_faces() == 0) throw InputError("quad mesh has no faces");
-    std::vector<float> P;
-    P.reserve(soup.points.size() * 3);
-    for (const auto& p : soup.points) P.insert(P.end(), {float(p.x()), float(p.y()), float(p.z())});
-    std::vector<std::uint32_t> offsets(soup.face_offsets.begin(), soup.face_offsets.end()), idx;
-    idx.reserve(soup.face_indices.size());
-    for (size_t k = 0; k < soup.face_indices.size(); ++k) {
-      const std::int64_t i = soup.face_indices[k];
-      if (i < 0 || size_t(i) >= soup.points.size())
-        throw InputError("face index " + std::to_string(i + soup.index_base) + " out of range (" +
-                         std::to_string(soup.points.size()) + " vertices)");
-      idx.push_back(std::uint32_t(i));
+  json j = {{"path", path}, {"positions", encode(P)}, {"offsets", encode(offsets)}, {"indices", encode(idx)}};
+  const fs::path side = fs::path(path).replace_extension(".json");
+  std::error_code ec;
+  if (fs::exists(side, ec)) {
+    try {
+      const json sc = json::parse(formats::read_file(side.string()));
+      if (sc.contains("stats")) j["stats"] = sc["stats"];
+    } catch (const json::exception&) {
+      if (warn) warn(side.string() + ": not JSON, figures not shown");
     }
-    json j = {{"path", in.quads}, {"positions", encode(P)}, {"offsets", encode(offsets)}, {"indices", encode(idx)}};
-    const fs::path side = fs::path(in.quads).replace_extension(".json");
-    std::error_code ec;
-    if (fs::exists(side, ec)) {
-      try {
-        const json sc = json::parse(formats::read_file(side.string()));
-        if (sc.contains("stats")) j["stats"] = sc["stats"];
-      } catch (const json::exception&) {
-        if (warn) warn(side.string() + ": not JSON, figures not shown");
-      }
-    }
-    layers["quads"] = j;
+  }
+  L.layers["quads"] = j;
+}
+
+// Every layer given, in pipeline order; current_file names the one being read.
+Layers read_layers(const ViewInputs& in, const WarningSink& warn, std::string& current_file) {
+  Layers L;
+  using Reader = void (*)(Layers&, const std::string&, const WarningSink&);
+  const std::pair<const std::string*, Reader> readers[] = {
+      {&in.input, add_input_layer}, {&in.normals, add_normals_layer}, {&in.field, add_field_layer},
+      {&in.param, add_param_layer}, {&in.quads, add_quads_layer}};
+  for (const auto& [path, read] : readers) {
+    if (path->empty()) continue;
+    current_file = *path;
+    read(L, *path, warn);
   }
   current_file.clear();
+  // The stage files name the mesh they were made from (json objects keep their keys sorted, so
+  // the order of insertion does not matter).
+  if (L.base.present() && !L.layers.contains("input")) L.layers["input"] = {{"path", L.base.from}};
+  return L;
+}
 
-  std::string title = in.title;
-  if (title.empty()) {
-    for (const std::string* p : {&in.input, &in.normals, &in.field, &in.param, &in.quads})
-      if (!p->empty()) {
-        title = fs::path(*p).filename().string();
-        break;
-      }
-  }
-  json data = {{"title", title}, {"max_glyphs", in.max_glyphs}, {"layers", layers}};
-  if (base.present()) {
-    data["mesh"] = {{"vertices", base.V.rows()},
-                    {"faces", base.F.rows()},
-                    {"positions", encode_f32(base.V)},
-                    {"triangles", encode_u32(base.F)}};
-  }
+std::string page_title(const ViewInputs& in) {
+  if (!in.title.empty()) return in.title;
+  for (const std::string* p : {&in.input, &in.normals, &in.field, &in.param, &in.quads})
+    if (!p->empty()) return fs::path(*p).filename().string();
+  return "";
+}
+
+// The page template with the title, the data and the scripts filled in.
+std::string fill_template(const std::string& title, const json& data, const ViewAssets& assets) {
   std::string data_text = data.dump(-1, ' ', false, json::error_handler_t::replace);
   // In JSON '<' occurs only inside strings, where "\u003c" means the same; with none left no
   // name or sidecar string can end the script element ("</script") or open an HTML comment
@@ -336,6 +347,26 @@ std::string view_page(const ViewInputs& in, const ViewAssets& assets, const Warn
   substitute(page, at, "@@ORBIT_CONTROLS@@", script_safe(assets.orbit_controls));
   substitute(page, at, "@@VIEWER@@", script_safe(kViewerScript));
   return page;
+}
+
+}  // namespace
+
+std::string view_page(const ViewInputs& in, const ViewAssets& assets, const WarningSink& warn,
+                      std::string& current_file) {
+  if (in.input.empty() && in.normals.empty() && in.field.empty() && in.param.empty() && in.quads.empty())
+    throw InputError("nothing to show: give --input, --normals, --field, --param or --quads");
+  if (in.max_glyphs < 1) throw InputError("--max-glyphs must be at least 1");
+
+  const Layers L = read_layers(in, warn, current_file);
+  const std::string title = page_title(in);
+  json data = {{"title", title}, {"max_glyphs", in.max_glyphs}, {"layers", L.layers}};
+  if (L.base.present()) {
+    data["mesh"] = {{"vertices", L.base.V.rows()},
+                    {"faces", L.base.F.rows()},
+                    {"positions", encode_f32(L.base.V)},
+                    {"triangles", encode_u32(L.base.F)}};
+  }
+  return fill_template(title, data, assets);
 }
 
 }  // namespace lq::view
