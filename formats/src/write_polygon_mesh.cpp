@@ -1,12 +1,25 @@
 #include "lq/formats/write_polygon_mesh.h"
 
 #include <cstdio>
-#include <stdexcept>
+#include <string>
 
 #include "lq/formats/comment_text.h"
 #include "lq/formats/ply_data.h"
+#include "lq/util/errors.h"
 
 namespace lq::formats {
+
+namespace {
+
+// PLY face lists count their vertices in a uchar (ASCII or binary alike).
+void check_list_lengths(const QuadMesh& mesh) {
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    if (mesh.faces[f].size() > 255)
+      throw InputError("face " + std::to_string(f) + " has " + std::to_string(mesh.faces[f].size()) +
+                       " vertices: a PLY face holds at most 255 (write OBJ instead)");
+}
+
+}  // namespace
 
 std::string obj_bytes(const QuadMesh& mesh, const std::string& comment) {
   std::string out = "# " + comment_text(comment) + "\n";
@@ -26,6 +39,7 @@ std::string obj_bytes(const QuadMesh& mesh, const std::string& comment) {
 std::string polygon_ply_bytes(const QuadMesh& mesh, const std::string& schema, bool ascii) {
   // PlyData lists have one length per property, so polygons of mixed sizes are written by hand
   // after a header PlyData would produce; the common all-quads case goes through PlyData.
+  check_list_lengths(mesh);
   const size_t nv = size_t(mesh.vertices.rows());
   std::string header = std::string("ply\nformat ") + (ascii ? "ascii" : "binary_little_endian") +
                        " 1.0\ncomment lq_schema " + schema + "\nelement vertex " + std::to_string(nv) +
@@ -51,7 +65,6 @@ std::string polygon_ply_bytes(const QuadMesh& mesh, const std::string& schema, b
       out.append(reinterpret_cast<const char*>(&x), sizeof(x));
     }
   for (const auto& f : mesh.faces) {
-    if (f.size() > 255) throw std::runtime_error("polygon with more than 255 vertices");
     out += char(static_cast<unsigned char>(f.size()));
     for (int i : f) out.append(reinterpret_cast<const char*>(&i), sizeof(i));
   }

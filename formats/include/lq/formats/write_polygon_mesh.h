@@ -11,6 +11,7 @@ namespace lq::formats {
 //! \brief OBJ text: a comment line, `v x y z` (17 significant digits), `f a b c d` (1-based).
 std::string obj_bytes(const QuadMesh& mesh, const std::string& comment);
 //! \brief PLY bytes: double x y z, `list uchar int vertex_indices`, `comment lq_schema <schema>`.
+//! \throw InputError if a face has more than 255 vertices (the list length is a uchar).
 std::string polygon_ply_bytes(const QuadMesh& mesh, const std::string& schema, bool ascii);
 
 }  // namespace lq::formats
