@@ -54,8 +54,7 @@ nlohmann::json extract_stats_json(const ExtractStats& s) {
           {"valence_two_vertices", s.valence_two_vertices},
           {"even_faces_split", s.even_faces_split},
           {"valence_six_plus_vertices", s.valence_six_plus_vertices},
-          {"faces_by_size", sizes},
-          {"seconds", s.time_s}};
+          {"faces_by_size", sizes}};  // the time is the sidecar's stats.seconds
 }
 
 }  // namespace lq::formats

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lq/extract/quad_mesh.h"
+#include "lq/mesh/quad_mesh.h"
 #include "lq/formats/read_mesh.h"
 
 namespace lq::tools {
