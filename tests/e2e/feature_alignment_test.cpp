@@ -13,11 +13,14 @@ namespace {
 
 std::string tool(const std::string& name) { return lq::test::tool_path(name); }
 
-TEST(FeatureAlignment, FandiskWithFeaturesAndCurvatureKeepsFeaturesWithoutFolds) {
+// The four stages on fandisk with --alignment both at s = `relative` of the diagonal: at least
+// `kept_percent` of the feature edges kept, few folds, an all-quad manifold mesh of genus 0.
+void expect_features_kept_without_folds(const std::string& relative, int kept_percent) {
   const std::string in = lq::test::shared_data("fandisk.off");
-  const std::string out = lq::test::temp_dir("feature-alignment") + "/fandisk";
+  const std::string out = lq::test::temp_dir("feature-alignment-" + relative) + "/fandisk";
   std::ostringstream cmd;
-  cmd << tool("lq-normals") << " -q " << in << " -o " << out << ".normals.ply --relative-edge-length 0.02 && "
+  cmd << tool("lq-normals") << " -q " << in << " -o " << out << ".normals.ply --relative-edge-length " << relative
+      << " && "
       << tool("lq-field") << " -q " << out << ".normals.ply -o " << out << ".field.ply --alignment both && "
       << tool("lq-param") << " -q " << out << ".field.ply -o " << out << ".param.ply && " << tool("lq-extract")
       << " -q " << out << ".param.ply -o " << out << ".quads.obj";
@@ -34,12 +37,22 @@ TEST(FeatureAlignment, FandiskWithFeaturesAndCurvatureKeepsFeaturesWithoutFolds)
   EXPECT_LT(param["flipped_other"].get<int>(), faces / 100) << "unintended fold-overs after the repair";
   const int given = param["feature_edges_given"].get<int>();
   EXPECT_GT(given, 0);
-  EXPECT_GE(100 * param["feature_edges_kept"].get<int>(), 99 * given) << "features lost";
+  EXPECT_GE(100 * param["feature_edges_kept"].get<int>(), kept_percent * given) << "features lost";
 
   const nlohmann::json quads = lq::test::read_json(out + ".quads.json")["stats"];
   EXPECT_EQ(quads["genus_output"], 0);
   EXPECT_EQ(quads["manifold"], true);
   EXPECT_GE(quads["quad_fraction"].get<double>(), 0.99);
 }
+
+// At 2% one feature chain between two cones, through a saddle vertex, folds the map around it
+// (3% of the faces): it is dropped, the rest kept.
+TEST(FeatureAlignment, FandiskWithFeaturesAndCurvatureKeepsFeaturesWithoutFolds) {
+  expect_features_kept_without_folds("0.02", 95);
+}
+
+// At 1% the features are consistent with the seams; a check that saw the gauge's pinned cone as
+// a fractional combination of translations found them contradictory and dropped them all.
+TEST(FeatureAlignment, FandiskAtOnePercentKeepsItsFeatures) { expect_features_kept_without_folds("0.01", 99); }
 
 }  // namespace

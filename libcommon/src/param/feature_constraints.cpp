@@ -1,5 +1,6 @@
 #include "lq/param/feature_constraints.h"
 
+#include <algorithm>
 #include <set>
 
 #include "lq/param/cut_graph.h"
@@ -34,18 +35,22 @@ std::vector<DroppedFeatureEdge> feature_chains_at_folds(const TriMesh& mesh,
     is_feature[e] = 1;
     pair_of[e] = {a, b};
   }
-  std::vector<char> at_fold(mesh.n_vertices(), 0);
+  std::vector<int> folds_at(mesh.n_vertices(), 0);
   for (auto f : mesh.faces())
     if (folded[f.idx()])
-      for (auto v : mesh.fv_range(f)) at_fold[v.idx()] = 1;
+      for (auto v : mesh.fv_range(f)) ++folds_at[v.idx()];
   auto degree = [&](VertexHandle v) {
     int d = 0;
     for (auto h : mesh.voh_range(v)) d += is_feature[mesh.edge_handle(h).idx()];
     return d;
   };
   // Chains: maximal runs of feature edges through vertices where exactly two of them meet.
+  struct Chain {
+    std::vector<int> edges;
+    int folds = 0;  // folded faces at its vertices (a face at two of them counts twice)
+  };
+  std::vector<Chain> chains;
   std::vector<char> seen(mesh.n_edges(), 0);
-  std::vector<DroppedFeatureEdge> out;
   for (auto e : mesh.edges()) {
     if (!is_feature[e.idx()] || seen[e.idx()]) continue;
     std::vector<int> chain{e.idx()}, stack{e.idx()};
@@ -62,16 +67,23 @@ std::vector<DroppedFeatureEdge> feature_chains_at_folds(const TriMesh& mesh,
         }
       }
     }
-    bool touches = false;
+    std::set<int> vertices;
     for (int c : chain)
-      for (int s = 0; s < 2 && !touches; ++s)
-        touches = at_fold[mesh.to_vertex_handle(mesh.halfedge_handle(EdgeHandle(c), s)).idx()];
-    if (!touches) continue;
-    for (int c : chain)
-      out.push_back({pair_of[c].first, pair_of[c].second,
-                     "its feature chain (" + std::to_string(chain.size()) +
-                         " edges) runs through faces the rounded map folds"});
+      for (int s = 0; s < 2; ++s) vertices.insert(mesh.to_vertex_handle(mesh.halfedge_handle(EdgeHandle(c), s)).idx());
+    int folds = 0;
+    for (int v : vertices) folds += folds_at[v];
+    if (folds > 0) chains.push_back({std::move(chain), folds});
   }
+  std::stable_sort(chains.begin(), chains.end(), [](const Chain& a, const Chain& b) {
+    return a.folds != b.folds ? a.folds > b.folds : a.edges.size() > b.edges.size();
+  });
+  std::vector<DroppedFeatureEdge> out;
+  for (size_t k = 0; k < chains.size(); ++k)
+    for (int c : chains[k].edges)
+      out.push_back({pair_of[c].first, pair_of[c].second,
+                     "its feature chain (" + std::to_string(chains[k].edges.size()) +
+                         " edges) runs through faces the rounded map folds",
+                     int(k), chains[k].folds});
   return out;
 }
 

@@ -162,26 +162,6 @@ SeamlessConstraints seamless_constraints(const TriMesh& mesh, const CutGraph& gr
   const int nc = cut.copies();
   sc.n_variables = 2 * Eigen::Index(nc) + 2 * Eigen::Index(sc.chains.size());
 
-  std::vector<Eigen::Triplet<double>> trip;
-  int row = 0;
-  // Transitions: x_B[a] − (R^q x_A)[a] − t[a] = 0.
-  for (size_t t = 0; t < sc.chains.size(); ++t) {
-    const SeamChain& ch = sc.chains[t];
-    const int tv = 2 * nc + 2 * int(t);
-    for (const auto& [A, B] : ch.copies)
-      for (int a = 0; a < 2; ++a) {
-        int axis;
-        double sign;
-        rotation_entry(ch.rotation, a, axis, sign);
-        trip.emplace_back(row, 2 * B + a, 1.0);
-        trip.emplace_back(row, 2 * A + axis, -sign);
-        trip.emplace_back(row, tv + a, -1.0);
-        ++row;
-      }
-    sc.integer_variables.push_back(tv);
-    sc.integer_variables.push_back(tv + 1);
-  }
-
   // Iso-lines along boundary and feature edges.
   if (align_boundary)
     for (auto e : mesh.edges()) {
@@ -196,14 +176,6 @@ SeamlessConstraints seamless_constraints(const TriMesh& mesh, const CutGraph& gr
     if (mesh.is_boundary(h)) h = mesh.opposite_halfedge_handle(h);
     bld.add_iso_edge(e, mesh.face_handle(h), ei);
   }
-  sc.row_feature_edge.assign(row, -1);
-  for (size_t k = 0; k < bld.equalities_.size(); ++k) {
-    trip.emplace_back(row, bld.equalities_[k].first, 1.0);
-    trip.emplace_back(row, bld.equalities_[k].second, -1.0);
-    sc.row_feature_edge.push_back(bld.equality_feature_[k]);
-    ++row;
-  }
-
   // Which copy-coordinate classes must be integer: iso-lines and singular copies. One variable
   // per class is handed to the solver; the equalities carry integrality to the rest.
   std::vector<char> needs_integer(2 * nc, 0);
@@ -239,6 +211,13 @@ SeamlessConstraints seamless_constraints(const TriMesh& mesh, const CutGraph& gr
     auto& p = pin[copy_component[k / 2]];
     if (p[k % 2] < 0) p[k % 2] = k;
   }
+  // The pin rows come first: a pinned coordinate is the constant 0 before any other row sees
+  // it. Eliminated later, a pinned coordinate (not an integer variable: the pin makes it one)
+  // would be a fractional combination of translations, e.g. x = (t0 + t1)/2 at a cone where the
+  // cut ends, and iso-line rows through it would leave its pin row with integer variables whose
+  // coefficients no one of them divides: consistent features rejected.
+  std::vector<Eigen::Triplet<double>> trip;
+  int row = 0;
   for (const auto& p : pin)
     for (int k : p) {
       if (k < 0) continue;
@@ -246,6 +225,34 @@ SeamlessConstraints seamless_constraints(const TriMesh& mesh, const CutGraph& gr
       needs_integer[bld.iso_.find(k)] = 0;
       trip.emplace_back(row++, k, 1.0);
     }
+  // Transitions: x_B[a] − (R^q x_A)[a] − t[a] = 0.
+  for (size_t t = 0; t < sc.chains.size(); ++t) {
+    const SeamChain& ch = sc.chains[t];
+    const int tv = 2 * nc + 2 * int(t);
+    for (const auto& [A, B] : ch.copies)
+      for (int a = 0; a < 2; ++a) {
+        int axis;
+        double sign;
+        rotation_entry(ch.rotation, a, axis, sign);
+        trip.emplace_back(row, 2 * B + a, 1.0);
+        trip.emplace_back(row, 2 * A + axis, -sign);
+        trip.emplace_back(row, tv + a, -1.0);
+        ++row;
+      }
+    sc.integer_variables.push_back(tv);
+    sc.integer_variables.push_back(tv + 1);
+  }
+
+  // Iso-line equalities last, features after the boundary: a conflict is charged to the row
+  // that causes it (feature_constraints.h).
+  sc.row_feature_edge.assign(row, -1);
+  for (size_t k = 0; k < bld.equalities_.size(); ++k) {
+    trip.emplace_back(row, bld.equalities_[k].first, 1.0);
+    trip.emplace_back(row, bld.equalities_[k].second, -1.0);
+    sc.row_feature_edge.push_back(bld.equality_feature_[k]);
+    ++row;
+  }
+
   for (int k = 0; k < 2 * nc; ++k)
     if (needs_integer[k]) sc.integer_variables.push_back(k);
   std::sort(sc.integer_variables.begin(), sc.integer_variables.end());

@@ -63,6 +63,37 @@ TEST(FeatureChainsAtFolds, DropsTheWholeChainThatTouchesAFoldAndNoOther) {
   EXPECT_EQ(pairs(feature_chains_at_folds(mesh, all, folded)), three);
 }
 
+TEST(FeatureChainsAtFolds, TheChainAtTheMostFoldsComesFirst) {
+  const TriMesh mesh = test::make_grid(6, 6);
+  // Two separate chains: along row 1 and along row 5.
+  const std::vector<std::pair<int, int>> low{{id(0, 1), id(1, 1)}, {id(1, 1), id(2, 1)}};
+  const std::vector<std::pair<int, int>> high{{id(0, 5), id(1, 5)}, {id(1, 5), id(2, 5)}, {id(2, 5), id(3, 5)}};
+  std::vector<std::pair<int, int>> all = low;
+  all.insert(all.end(), high.begin(), high.end());
+  // One folded face at the low chain's middle vertex only; two at the high chain's end vertex
+  // (3,5) only, away from its other vertices.
+  std::vector<char> folded(mesh.n_faces(), 0);
+  folded[face_at(mesh, id(1, 1), {id(0, 1), id(2, 1)})] = 1;
+  int high_folds = 0;
+  for (auto f : mesh.vf_range(mesh.vertex_handle(id(3, 5)))) {
+    bool away = true;
+    for (auto w : mesh.fv_range(f)) away &= w.idx() != id(2, 5);
+    if (away && high_folds < 2) folded[f.idx()] = 1, ++high_folds;
+  }
+  ASSERT_EQ(high_folds, 2);
+  const auto dropped = feature_chains_at_folds(mesh, all, folded);
+  ASSERT_EQ(dropped.size(), 5u);
+  std::set<std::pair<int, int>> first, second;
+  for (const auto& d : dropped) {
+    ASSERT_TRUE(d.chain == 0 || d.chain == 1);
+    (d.chain == 0 ? first : second).insert({d.from, d.to});
+    EXPECT_EQ(d.chain_folds, d.chain == 0 ? 2 : 1);
+  }
+  const std::set<std::pair<int, int>> high_set(high.begin(), high.end()), low_set(low.begin(), low.end());
+  EXPECT_EQ(first, high_set);
+  EXPECT_EQ(second, low_set);
+}
+
 TEST(FeatureChainsAtFolds, RefusesAPairThatIsNoEdge) {
   const TriMesh mesh = test::make_grid(6, 6);
   const std::vector<char> folded(mesh.n_faces(), 0);

@@ -15,15 +15,17 @@ struct FeatureParametrization {
   Parametrization param;
   ParamStats stats;
   std::vector<std::pair<int, int>> feature_edges;  //!< the feature edges the map keeps
-  int fold_retries = 0;                            //!< solves again after dropping chains at folds
+  int fold_retries = 0;                            //!< solves again without feature edges at folds (each candidate)
   std::vector<std::string> warnings;               //!< one sentence per feature edge or chain dropped
 };
 
 //! \brief compute_parametrization with options.feature_edges as hard iso-line constraints, in
 //! three steps: edges whose iso-lines conflict are dropped one by one with their reason; if the
 //! solve still finds the constraints contradictory, it solves without features; while more than 1%
-//! of the faces fold, the feature chains through the folds are dropped and the map solved again
-//! (at most 3 times), keeping the map with fewer folds.
+//! of the faces fold (at most 3 rounds), it solves again without (a) the edges at folds of the
+//! feature chain at the most folded faces, (b) that whole chain, (c) every chain at a fold, each
+//! set checked for conflicts as above, and keeps the map with the fewest folds (then the most
+//! features), stopping when no candidate has fewer folds than the map it has.
 //! \throw SolverError if the solve fails without feature constraints. \throw Cancelled.
 FeatureParametrization parametrize_with_features(const TriMesh& mesh, const CrossField& field,
                                                  const ParamOptions& options, const Progress& progress = {});

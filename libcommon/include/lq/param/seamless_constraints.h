@@ -59,7 +59,8 @@ struct SeamlessConstraints {
 //! \param[in] singular       #V, 1 for singular vertices (integer positions)
 //! \param[in] feature_edges  mesh edges to put on integer iso-lines (besides the boundary)
 //! \param[in] align_boundary put boundary edges on integer iso-lines
-//! \return constraints; the gauge pins, per component, a singular copy at (0,0) if there is one,
+//! \return constraints, rows in this order: the gauge's pins (x_k = 0), the seam transitions, the
+//!         boundary iso-lines, the feature iso-lines (row_feature_edge names each). The gauge pins, per component, a singular copy at (0,0) if there is one,
 //!         otherwise one iso-line coordinate per axis at 0 (or any copy when there is none).
 //!         Integer translations are symmetries of the problem, so pinning a coordinate that must
 //!         be integer anyway loses nothing. The last case (no singularity, no iso-line) is exact
