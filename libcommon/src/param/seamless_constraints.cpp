@@ -263,11 +263,14 @@ SeamlessConstraints seamless_constraints(const TriMesh& mesh, const CutGraph& gr
   const int nc = cut.copies();
   sc.n_variables = 2 * Eigen::Index(nc) + 2 * Eigen::Index(sc.chains.size());
 
-  Rows rows;
-  add_transitions(sc, nc, rows);
   add_iso_lines(bld, mesh, feature_edges, align_boundary);
-  add_iso_rows(bld, sc, rows);
   std::vector<char> needs_integer = integer_classes(bld, mesh, cut, singular, sc);
+  // The pin rows come first: a pinned coordinate is the constant 0 before any other row sees
+  // it. Eliminated later, a pinned coordinate (not an integer variable: the pin makes it one)
+  // would be a fractional combination of translations, e.g. x = (t0 + t1)/2 at a cone where the
+  // cut ends, and iso-line rows through it would leave its pin row with integer variables whose
+  // coefficients no one of them divides: consistent features rejected.
+  Rows rows;
   for (const auto& p : gauge_pins(bld, mesh, graph, cut, singular))
     for (int k : p) {
       if (k < 0) continue;
@@ -275,6 +278,10 @@ SeamlessConstraints seamless_constraints(const TriMesh& mesh, const CutGraph& gr
       needs_integer[bld.iso_.find(k)] = 0;
       rows.trip.emplace_back(rows.row++, k, 1.0);
     }
+  add_transitions(sc, nc, rows);
+  // Iso-line equalities last, features after the boundary: a conflict is charged to the row
+  // that causes it (feature_constraints.h).
+  add_iso_rows(bld, sc, rows);
   for (int k = 0; k < 2 * nc; ++k)
     if (needs_integer[k]) sc.integer_variables.push_back(k);
   std::sort(sc.integer_variables.begin(), sc.integer_variables.end());
