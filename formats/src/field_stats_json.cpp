@@ -26,7 +26,7 @@ nlohmann::json field_stats_json(const FieldStats& st) {
           {"solver_iterations", st.solver_iterations}, {"energy", st.energy},
           {"max_deviation_rad", st.max_deviation}, {"seconds_setup", st.seconds_setup},
           {"seconds_alignment", st.seconds_alignment}, {"seconds_solve", st.seconds_solve},
-          {"seconds_index", st.seconds_index}, {"seconds", st.seconds_total},
+          {"seconds_index", st.seconds_index}, {"seconds", st.seconds},
           {"cone_spacing_model_units", st.spacing}, {"cone_pairs_found", st.cone_pairs_found},
           {"cones_cancelled", st.cones_cancelled}, {"cones_moved", st.cones_moved},
           {"nearest_cone_min", st.nearest_cone_min}, {"nearest_cone_median", st.nearest_cone_median},

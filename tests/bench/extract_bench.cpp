@@ -27,7 +27,7 @@ int main() {
     const int cells = int(scale);
     if (int(q.faces.size()) != cells * cells) ++failures;
     std::printf("%zu faces -> %zu quads (expected %d) in %.3f s\n", mesh.n_faces(), q.faces.size(), cells * cells,
-                st.time_s);
+                st.seconds);
   }
   return failures ? 1 : 0;
 }

@@ -78,7 +78,7 @@ int run_bench() {
       const double t_normals = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       for (const std::string& solver : solvers) {
         FieldOptions fo;
-        fo.solver = solver == "miq" ? FieldSolver::miq : FieldSolver::smoothest;
+        fo.solver = solver == "miq" ? FieldSolver::Miq : FieldSolver::Smoothest;
         fo.sigma = sigma;
         FieldStats st;
         try {
@@ -93,7 +93,7 @@ int run_bench() {
                     name.c_str(), st.faces, st.euler_characteristic, sc.c_str(), sigma, t_normals,
                     solver.c_str(), st.singularities, plus, minus, st.singularities - plus - minus,
                     st.index_sum_quarters / 4.0, st.effective_euler_characteristic,
-                    st.seconds_solve, st.seconds_total);
+                    st.seconds_solve, st.seconds);
         std::fflush(stdout);
         if (sigma == 0 && st.index_sum_quarters != 4 * st.euler_characteristic) {
           std::printf("  CHECK FAILED: %s %s index sum != chi at sigma 0\n", name.c_str(), solver.c_str());

@@ -6,7 +6,7 @@
 // (symbolic + numeric) and one solve.
 //
 // usage: bench_floor MESH   prints one JSON object: seconds_read, seconds_assemble,
-//                           seconds_factor, seconds_solve, seconds_total, vertices, faces, unknowns,
+//                           seconds_factor, seconds_solve, seconds, vertices, faces, unknowns,
 //                           and the processor time of the floor's parts (cpu_read, cpu_factor_solve).
 // A benchmark, not a test. Exit 1 on an unreadable mesh or a failed factorization.
 #include <chrono>
@@ -106,7 +106,7 @@ int run(const char* path) {
   std::printf(
       "{\"vertices\": %zu, \"faces\": %zu, \"unknowns\": %ld, \"backend\": \"%s\", "
       "\"seconds_read\": %.4f, \"seconds_assemble\": %.4f, \"seconds_factor\": %.4f, "
-      "\"seconds_solve\": %.4f, \"seconds_total\": %.4f, \"cpu_read\": %.4f, \"cpu_factor_solve\": %.4f}\n",
+      "\"seconds_solve\": %.4f, \"seconds\": %.4f, \"cpu_read\": %.4f, \"cpu_factor_solve\": %.4f}\n",
       in.mesh.n_vertices(), in.mesh.n_faces(), static_cast<long>(A.rows()),
       chol.backend() == SparseCholesky::Backend::Cholmod ? "cholmod" : "eigen", t_read, t_assemble,
       t_factor, t_solve, since(t0), c_read, c_factor_solve);

@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
       side["stats"]["edge_length_achieved_over_asked_mean"] = by_sizing.achieved_over_asked_mean;
     }
     side["stats"]["seconds_quality"] = quality_s;
-    side["stats"]["seconds"] = stats.time_s;
+    side["stats"]["seconds"] = stats.seconds;
     side["stats"]["warnings"] = verdict;
     std::vector<std::string> warnings = ctx.warnings();
     warnings.insert(warnings.end(), verdict.begin(), verdict.end());
@@ -99,6 +99,6 @@ int main(int argc, char** argv) {
     ctx.info(std::to_string(quality.quads) + " quads, " + std::to_string(quality.other_faces) + " other faces, genus " +
              std::to_string(quality.input.genus) + " -> " + std::to_string(quality.output.genus) + ", " +
              std::to_string(quality.output.irregular_vertices) + " irregular vertices, " +
-             std::to_string(stats.time_s) + " s");
+             std::to_string(stats.seconds) + " s");
   });
 }

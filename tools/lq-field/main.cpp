@@ -108,19 +108,19 @@ void resolve_options(FieldCli& c, const nlohmann::json& up, lq::cli::ToolContext
   FieldOptions& options = c.options;
   AlignmentOptions& a = options.alignment;
   if (c.sigma < 0) c.sigma = up.value("sigma", 0.0);
-  options.weights = c.weights == "cotan" ? FieldWeights::cotan : FieldWeights::uniform;
-  options.solver = c.solver == "smoothest" ? FieldSolver::smoothest : FieldSolver::miq;
+  options.weights = c.weights == "cotan" ? FieldWeights::Cotan : FieldWeights::Uniform;
+  options.solver = c.solver == "smoothest" ? FieldSolver::Smoothest : FieldSolver::Miq;
   options.sigma = c.sigma;
   options.edge_length = up.value("target_edge_length", 0.0);
-  a.mode = c.alignment == "curvature" ? FieldAlignment::curvature
-           : c.alignment == "features" ? FieldAlignment::features
-           : c.alignment == "both"     ? FieldAlignment::both
-                                       : FieldAlignment::none;
+  a.mode = c.alignment == "curvature" ? FieldAlignment::Curvature
+           : c.alignment == "features" ? FieldAlignment::Features
+           : c.alignment == "both"     ? FieldAlignment::Both
+                                       : FieldAlignment::None;
   a.boundary = !c.no_boundary;
   if (!c.features.empty()) {
     const cli::CurrentFile reading(ctx, c.features);
     a.feature_edges = formats::read_edge_list(c.features);
-    if (a.mode == FieldAlignment::none) a.mode = FieldAlignment::features;
+    if (a.mode == FieldAlignment::None) a.mode = FieldAlignment::Features;
   }
 }
 
@@ -175,7 +175,7 @@ void run(FieldCli& c, lq::cli::ToolContext& ctx) {
   formats::write_stage(c.output, file, side, c.ascii, ctx.warnings());
   ctx.info(std::to_string(stats.singularities) + " singularities, index sum " +
            std::to_string(stats.index_sum_quarters / 4.0) + " (χ = " + std::to_string(stats.euler_characteristic) +
-           "), " + std::to_string(stats.seconds_total) + " s");
+           "), " + std::to_string(stats.seconds) + " s");
 }
 
 }  // namespace

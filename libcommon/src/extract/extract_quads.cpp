@@ -87,7 +87,7 @@ QuadMesh extract_quads(const TriMesh& mesh, const Parametrization& param, const 
   st = ExtractStats{};
   extract_detail::Extractor ex(mesh, param, options, progress, st);
   QuadMesh out = ex.run();
-  st.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 

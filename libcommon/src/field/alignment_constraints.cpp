@@ -27,10 +27,10 @@ double cross_angle(double a, double b) {
 
 const char* to_string(FieldAlignment alignment) {
   switch (alignment) {
-    case FieldAlignment::none: return "none";
-    case FieldAlignment::curvature: return "curvature";
-    case FieldAlignment::features: return "features";
-    case FieldAlignment::both: return "both";
+    case FieldAlignment::None: return "none";
+    case FieldAlignment::Curvature: return "curvature";
+    case FieldAlignment::Features: return "features";
+    case FieldAlignment::Both: return "both";
   }
   return "?";
 }
@@ -53,8 +53,8 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
   out.theta = Eigen::VectorXd::Zero(nf);
   out.feature_edge.assign(mesh.n_edges(), 0);
 
-  const bool features = options.mode == FieldAlignment::features || options.mode == FieldAlignment::both;
-  const bool curvature = options.mode == FieldAlignment::curvature || options.mode == FieldAlignment::both;
+  const bool features = options.mode == FieldAlignment::Features || options.mode == FieldAlignment::Both;
+  const bool curvature = options.mode == FieldAlignment::Curvature || options.mode == FieldAlignment::Both;
   if (features) {
     out.feature_edge = options.feature_edges.empty()
                            ? sharp_edges(mesh, options.feature_angle_deg)

@@ -90,7 +90,7 @@ void solve_angles(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen
                   const AlignmentConstraints& align, const FieldOptions& options,
                   const Progress& progress, CrossField& field, FieldStats& st) {
   switch (options.solver) {
-    case FieldSolver::miq: {
+    case FieldSolver::Miq: {
       MiqFieldResult r = miq_field(mesh, kappa, weights, align.constrained, align.theta,
                                    options.rounding, progress);
       field.theta = std::move(r.theta);
@@ -101,7 +101,7 @@ void solve_angles(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen
       st.rounding_full_solves = r.solver.full_solves;
       break;
     }
-    case FieldSolver::smoothest: {
+    case FieldSolver::Smoothest: {
       SmoothestFieldInfo info;
       field.theta = smoothest_field(mesh, kappa, weights, face_areas(mesh), align.constrained,
                                     align.theta, progress, &info);
@@ -167,8 +167,8 @@ void record_singularities(const TriMesh& mesh, const Eigen::VectorXd& kappa,
 
 const char* to_string(FieldSolver solver) {
   switch (solver) {
-    case FieldSolver::miq: return "miq";
-    case FieldSolver::smoothest: return "smoothest";
+    case FieldSolver::Miq: return "miq";
+    case FieldSolver::Smoothest: return "smoothest";
   }
   return "?";
 }
@@ -220,7 +220,7 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
   st.faces = nf;
   st.euler_characteristic = st.vertices - st.edges + st.faces;
   st.boundary_loops = count_boundary_loops(mesh);
-  st.seconds_total = since(t_total);
+  st.seconds = since(t_total);
   report(progress, 1.0, "field: done");
   if (stats) *stats = st;
   return field;

@@ -23,8 +23,8 @@ double projected_cot(const TriMesh& mesh, HalfedgeHandle h, const Eigen::Vector3
 
 const char* to_string(FieldWeights weights) {
   switch (weights) {
-    case FieldWeights::uniform: return "uniform";
-    case FieldWeights::cotan: return "cotan";
+    case FieldWeights::Uniform: return "uniform";
+    case FieldWeights::Cotan: return "cotan";
   }
   return "?";
 }
@@ -37,7 +37,7 @@ Eigen::VectorXd smoothness_weights(const TriMesh& mesh, const Eigen::MatrixX3d& 
   for (auto e : mesh.edges()) {
     if (mesh.is_boundary(e)) continue;
     double value = 1.0;
-    if (weights == FieldWeights::cotan) {
+    if (weights == FieldWeights::Cotan) {
       const HalfedgeHandle h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
       const double cot_sum =
           projected_cot(mesh, h0, normals.row(mesh.face_handle(h0).idx()).transpose()) +
@@ -48,7 +48,7 @@ Eigen::VectorXd smoothness_weights(const TriMesh& mesh, const Eigen::MatrixX3d& 
     sum += value;
     ++count;
   }
-  if (weights == FieldWeights::cotan && count > 0 && sum > 0) w *= count / sum;
+  if (weights == FieldWeights::Cotan && count > 0 && sum > 0) w *= count / sum;
   return w;
 }
 

@@ -22,7 +22,7 @@ TEST(SmoothnessWeights, CotanOnARegularGridMatchesTheDualEdges) {
   // a diagonal has two right angles (cot sum 0, clamped to 0.05, w = 20). Ratio after the mean
   // normalization: 40.
   const TriMesh mesh = test::make_grid(4, 4);
-  const Eigen::VectorXd w = smoothness_weights(mesh, face_normals(mesh), FieldWeights::cotan);
+  const Eigen::VectorXd w = smoothness_weights(mesh, face_normals(mesh), FieldWeights::Cotan);
   double axis = -1, diagonal = -1;
   for (auto e : mesh.edges()) {
     if (mesh.is_boundary(e)) {
@@ -37,7 +37,7 @@ TEST(SmoothnessWeights, CotanOnARegularGridMatchesTheDualEdges) {
     EXPECT_NEAR(w[e.idx()], ref, 1e-12) << "edge " << e.idx();
   }
   EXPECT_NEAR(diagonal / axis, 40.0, 1e-9);
-  const Eigen::VectorXd u = smoothness_weights(mesh, face_normals(mesh), FieldWeights::uniform);
+  const Eigen::VectorXd u = smoothness_weights(mesh, face_normals(mesh), FieldWeights::Uniform);
   EXPECT_EQ(u.maxCoeff(), 1.0);
 }
 
@@ -46,10 +46,10 @@ TEST(SmoothnessWeights, ProjectionChangesCotanWeights) {
   // so the projected cotangent weights differ from the plain ones.
   const TriMesh mesh = test::make_grid(4, 4);
   Eigen::MatrixX3d N = face_normals(mesh);
-  const Eigen::VectorXd plain = smoothness_weights(mesh, N, FieldWeights::cotan);
+  const Eigen::VectorXd plain = smoothness_weights(mesh, N, FieldWeights::Cotan);
   N.col(0).setConstant(0.8);
   N.rowwise().normalize();
-  const Eigen::VectorXd tilted = smoothness_weights(mesh, N, FieldWeights::cotan);
+  const Eigen::VectorXd tilted = smoothness_weights(mesh, N, FieldWeights::Cotan);
   EXPECT_GT((plain - tilted).cwiseAbs().maxCoeff(), 1e-3);
 }
 
@@ -104,7 +104,7 @@ TEST(AlignmentConstraints, FeatureAndBoundaryCounts) {
   const Eigen::MatrixX3d N = face_normals(cube);
   const Eigen::MatrixX3d D = reference_directions(cube, N);
   AlignmentOptions o;
-  o.mode = FieldAlignment::features;
+  o.mode = FieldAlignment::Features;
   const AlignmentConstraints c = alignment_constraints(cube, N, D, o, 0.0);
   int flagged = 0;
   for (char x : c.feature_edge) flagged += x;
@@ -132,7 +132,7 @@ TEST(AlignmentConstraints, CurvatureYieldsToFeaturesItFights) {
   const Eigen::MatrixX3d N = face_normals(mesh);
   const Eigen::MatrixX3d D = reference_directions(mesh, N);
   AlignmentOptions o;
-  o.mode = FieldAlignment::both;
+  o.mode = FieldAlignment::Both;
   o.boundary = false;
   for (int j = 0; j < nv; ++j) o.feature_edges.push_back({j * nu + j, (j + 1) * nu + j + 1});
   const AlignmentConstraints helix = alignment_constraints(mesh, N, D, o, 0.0);
@@ -160,7 +160,7 @@ TEST(AlignmentConstraints, UserEdgesReplaceDetection) {
   const Eigen::MatrixX3d N = face_normals(grid);
   const Eigen::MatrixX3d D = reference_directions(grid, N);
   AlignmentOptions o;
-  o.mode = FieldAlignment::features;
+  o.mode = FieldAlignment::Features;
   o.boundary = false;
   o.feature_edges = {{5, 6}};  // an interior axis edge of the 4x4 vertex grid
   const AlignmentConstraints c = alignment_constraints(grid, N, D, o, 0.0);
@@ -187,14 +187,14 @@ TEST(ComputeCrossField, ProgressCanCancel) {
 
 TEST(ComputeCrossField, CotanAndUniformAgreeOnTopology) {
   TriMesh mesh = test::make_torus(2.0, 0.8, 30, 14);
-  for (FieldSolver solver : {FieldSolver::miq, FieldSolver::smoothest}) {
+  for (FieldSolver solver : {FieldSolver::Miq, FieldSolver::Smoothest}) {
     FieldOptions o;
     o.solver = solver;
-    o.weights = FieldWeights::cotan;
+    o.weights = FieldWeights::Cotan;
     FieldStats st;
     compute_cross_field(mesh, face_normals(mesh), o, {}, &st);
     EXPECT_EQ(st.index_sum_quarters, 0) << to_string(solver);
-    EXPECT_GT(st.seconds_total, 0.0);
+    EXPECT_GT(st.seconds, 0.0);
   }
 }
 

@@ -42,7 +42,7 @@ std::string describe(const FieldStats& s) {
 
 class BothSolvers : public ::testing::TestWithParam<FieldSolver> {};
 INSTANTIATE_TEST_SUITE_P(Field, BothSolvers,
-                         ::testing::Values(FieldSolver::miq, FieldSolver::smoothest),
+                         ::testing::Values(FieldSolver::Miq, FieldSolver::Smoothest),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 FieldOptions options_for(FieldSolver solver) {
@@ -104,7 +104,7 @@ TEST_P(BothSolvers, FlatDiskIsBoundaryAlignedWithoutInteriorSingularity) {
   std::uniform_real_distribution<double> u(-0.3, 0.3);
   for (auto v : mesh.vertices())
     if (!mesh.is_boundary(v)) mesh.point(v) += OpenMesh::Vec3d(u(rng) * 0.1, u(rng) * 0.1, 0);
-  for (FieldWeights w : {FieldWeights::uniform, FieldWeights::cotan}) {
+  for (FieldWeights w : {FieldWeights::Uniform, FieldWeights::Cotan}) {
     FieldOptions o = options_for(GetParam());
     o.weights = w;
     FieldStats st;
@@ -149,7 +149,7 @@ TEST(CrossField, NoisyCubeSingularitiesDropWithFiltering) {
   test::displace_randomly(mesh, 0.5 / 16, 9);
   const double s = 0.2;  // a fifth of the edge
   FieldOptions o;
-  o.solver = FieldSolver::smoothest;
+  o.solver = FieldSolver::Smoothest;
   FieldStats st0, st1;
   compute_cross_field(mesh, filtered(mesh, 0.0), o, {}, &st0);
   o.sigma = s / 2;
@@ -171,7 +171,7 @@ TEST(CrossField, NoisySphereMiqDropsToEight) {
   TriMesh mesh = test::make_icosphere(4);
   test::displace_randomly(mesh, 0.03, 1);  // about 0.45 edge lengths
   FieldOptions o;
-  o.solver = FieldSolver::miq;
+  o.solver = FieldSolver::Miq;
   FieldStats st0, st1;
   compute_cross_field(mesh, filtered(mesh, 0.0), o, {}, &st0);
   o.sigma = 0.15;
@@ -188,7 +188,7 @@ TEST(CrossField, SmallHandleDropsOutAtLargeScale) {
   test::HandleInfo handle;
   const TriMesh mesh = test::make_sphere_with_handle(4, 0.28, 0.06, &handle);
   FieldOptions o;
-  o.solver = FieldSolver::smoothest;
+  o.solver = FieldSolver::Smoothest;
   FieldStats st0, st1;
   const CrossField f0 = compute_cross_field(mesh, filtered(mesh, 0.0), o, {}, &st0);
   EXPECT_EQ(st0.euler_characteristic, 0);
@@ -221,7 +221,7 @@ TEST(CrossField, SmallHandleDropsOutAtLargeScale) {
 TEST(CrossField, UserFeatureEdgesMustExist) {
   const TriMesh mesh = test::make_cube(2);
   FieldOptions o;
-  o.alignment.mode = FieldAlignment::features;
+  o.alignment.mode = FieldAlignment::Features;
   o.alignment.feature_edges = {{0, 1}, {0, 9999}};
   try {
     compute_cross_field(mesh, face_normals(mesh), o);
@@ -249,7 +249,7 @@ TEST(CrossField, CubeFeaturesAlignEveryFace) {
   // parallel to the sides, exactly the 8 corners are singular.
   const TriMesh mesh = test::make_cube(6);
   FieldOptions o;
-  o.alignment.mode = FieldAlignment::features;
+  o.alignment.mode = FieldAlignment::Features;
   FieldStats st;
   const CrossField field = compute_cross_field(mesh, face_normals(mesh), o, {}, &st);
   EXPECT_EQ(st.feature_edges, 12 * 6) << describe(st);
@@ -263,7 +263,7 @@ TEST(CrossField, CurvatureAlignmentOnCylinderFollowsAxis) {
   // only curvature constrains.
   const TriMesh mesh = test::make_cylinder(1.0, 3.0, 32, 12);
   FieldOptions o;
-  o.alignment.mode = FieldAlignment::curvature;
+  o.alignment.mode = FieldAlignment::Curvature;
   o.alignment.boundary = false;
   FieldStats st;
   const CrossField field = compute_cross_field(mesh, face_normals(mesh), o, {}, &st);

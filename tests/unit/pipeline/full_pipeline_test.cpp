@@ -24,7 +24,7 @@ struct PipelineRun {
 };
 
 PipelineRun run_pipeline(const TriMesh& mesh, double s, double sigma, bool diffusion = false,
-                         FieldAlignment alignment = FieldAlignment::none) {
+                         FieldAlignment alignment = FieldAlignment::None) {
   NormalFilterOptions no;
   no.sigma = sigma;
   if (diffusion) {
@@ -76,7 +76,7 @@ TEST(FullPipeline, TorusGivesGenusOneAllValenceFour) {
   // Aligned to its principal curvature directions (meridians and parallels) the torus's cross
   // field needs no singularity, and the quad mesh is the regular grid of a torus.
   const double s = 0.15;
-  const PipelineRun r = run_pipeline(mesh, s, s / 2, false, FieldAlignment::curvature);
+  const PipelineRun r = run_pipeline(mesh, s, s / 2, false, FieldAlignment::Curvature);
   EXPECT_EQ(r.field.singularities, 0) << describe(r);
   EXPECT_EQ(r.topology.face_sizes.size(), 1u) << describe(r);
   EXPECT_GT(r.topology.face_sizes.count(4), 0u) << describe(r);

@@ -144,7 +144,7 @@ struct ExtractStats {
   int even_faces_split = 0;          //!< even non-quad faces split into quads by chords (step 7)
   int valence_six_plus_vertices = 0; //!< interior vertices of valence 6 or more in the output
   std::map<int, int> faces_by_size;  //!< number of output faces per vertex count
-  double time_s = 0.0;              //!< wall time of the extraction
+  double seconds = 0.0;              //!< wall time of the extraction
 };
 
 //! \brief Extract the quad mesh induced by the integer grid of an integer-grid map (paper §6).

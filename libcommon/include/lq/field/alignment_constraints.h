@@ -16,10 +16,10 @@ namespace lq {
 
 //! \brief What the field is aligned to (lq-field --alignment).
 enum class FieldAlignment {
-  none,       //!< smoothness only (boundary edges still constrain, see AlignmentOptions::boundary)
-  curvature,  //!< principal curvature directions where clearly anisotropic
-  features,   //!< sharp feature edges (or the user's edge list)
-  both,       //!< features first, curvature on the remaining faces
+  None,       //!< smoothness only (boundary edges still constrain, see AlignmentOptions::boundary)
+  Curvature,  //!< principal curvature directions where clearly anisotropic
+  Features,   //!< sharp feature edges (or the user's edge list)
+  Both,       //!< features first, curvature on the remaining faces
 };
 
 //! \brief Name of an alignment mode ("none", "curvature", "features", "both").
@@ -27,7 +27,7 @@ const char* to_string(FieldAlignment alignment);
 
 //! \brief Parameters of the alignment constraints (defaults documented per field).
 struct AlignmentOptions {
-  FieldAlignment mode = FieldAlignment::none;
+  FieldAlignment mode = FieldAlignment::None;
   //! Align the crosses of faces on a boundary edge to that edge (as MIQ does). Default on.
   bool boundary = true;
   //! Interior edges with |dihedral angle| > feature_angle_deg are sharp features. Degrees.

@@ -29,8 +29,8 @@ namespace lq {
 
 //! \brief Which optimizer builds the field (lq-field --solver).
 enum class FieldSolver {
-  miq,        //!< mixed-integer E_smooth, greedy rounding (the paper's choice)
-  smoothest,  //!< Knöppel et al. 2013 globally smoothest field, jumps by rounding (fast)
+  Miq,        //!< mixed-integer E_smooth, greedy rounding (the paper's choice)
+  Smoothest,  //!< Knöppel et al. 2013 globally smoothest field, jumps by rounding (fast)
 };
 
 //! \brief Name of a solver ("miq", "smoothest").
@@ -38,9 +38,9 @@ const char* to_string(FieldSolver solver);
 
 //! \brief Parameters of compute_cross_field (defaults documented per field).
 struct FieldOptions {
-  FieldWeights weights = FieldWeights::uniform;  //!< uniform (paper default) or cotan (§4.2)
+  FieldWeights weights = FieldWeights::Uniform;  //!< uniform (paper default) or cotan (§4.2)
   AlignmentOptions alignment;                    //!< constraints (§4.3); default: boundary only
-  FieldSolver solver = FieldSolver::miq;         //!< miq (default) or smoothest
+  FieldSolver solver = FieldSolver::Miq;         //!< miq (default) or smoothest
   //! The sigma the filtered normals were made with (model units, >= 0; lq-normals' sidecar). Only
   //! sets the default curvature neighbourhood radius 2 sigma.
   double sigma = 0;
@@ -99,7 +99,7 @@ struct FieldStats {
   double seconds_alignment = 0; //!< constraints (curvature included)
   double seconds_solve = 0;     //!< MIQ or smoothest
   double seconds_index = 0;     //!< curvature and indices
-  double seconds_total = 0;
+  double seconds = 0;
 };
 
 //! \brief Compute the cross field of paper §4 on the filtered tangent planes.

@@ -10,8 +10,8 @@ namespace lq {
 
 //! \brief Which w_ij the smoothness energy uses.
 enum class FieldWeights {
-  uniform,  //!< w_ij = 1 (the paper's choice for all its results)
-  cotan,    //!< projected dual cotangent weights (paper §4.2)
+  Uniform,  //!< w_ij = 1 (the paper's choice for all its results)
+  Cotan,    //!< projected dual cotangent weights (paper §4.2)
 };
 
 //! \brief Name of a weighting ("uniform", "cotan").
