@@ -283,4 +283,58 @@ QuadMesh polygon_mesh_of(const TriMesh& mesh) {
   return q;
 }
 
+ConeFan make_cone_fan(int k, int K, int r) {
+  std::map<std::array<int, 3>, int> index;
+  std::vector<Eigen::Vector3d> pts;
+  std::map<std::pair<int, int>, Eigen::Vector2d> uv_of;
+  ConeFan fan;
+  auto ray = [&](int j) { const double a = 2 * M_PI * j / k; return Eigen::Vector3d(std::cos(a), std::sin(a), 0); };
+  auto vertex = [&](int i, int a, int b) {
+    std::array<int, 3> key;
+    if (a == 0 && b == 0) key = {-1, 0, 0};
+    else if (b == 0) key = {(i % k), a, -1};
+    else if (a == 0) key = {((i + 1) % k), b, -1};
+    else key = {100 + i, a, b};
+    auto it = index.find(key);
+    int id;
+    if (it == index.end()) {
+      const double s = double(a) / r, t = double(b) / r;
+      const Eigen::Vector3d d = 1.3 * (ray(i) + ray(i + 1)).normalized();
+      pts.push_back(s * (1 - t) * ray(i) + s * t * d + (1 - s) * t * ray(i + 1));
+      id = index[key] = int(pts.size()) - 1;
+      if (a > 0 && b > 0) fan.interior[{i, a * 100 + b}] = id;
+    } else {
+      id = it->second;
+    }
+    uv_of[{id, i}] = Eigen::Vector2d(double(K) * a / r, double(K) * b / r);
+    return id;
+  };
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> sector_of;
+  for (int i = 0; i < k; ++i)
+    for (int a = 0; a < r; ++a)
+      for (int b = 0; b < r; ++b) {
+        const int v00 = vertex(i, a, b), v10 = vertex(i, a + 1, b), v11 = vertex(i, a + 1, b + 1), v01 = vertex(i, a, b + 1);
+        tris.push_back({v00, v10, v11});
+        tris.push_back({v00, v11, v01});
+        sector_of.push_back(i);
+        sector_of.push_back(i);
+      }
+  Eigen::MatrixX3d V(pts.size(), 3);
+  Eigen::MatrixX3i F(tris.size(), 3);
+  for (size_t i = 0; i < pts.size(); ++i) V.row(i) = pts[i].transpose();
+  for (size_t i = 0; i < tris.size(); ++i) F.row(i) << tris[i][0], tris[i][1], tris[i][2];
+  fan.mesh = mesh_from_soup(V, F);
+  fan.param.corner_uv.resize(Eigen::Index(fan.mesh.n_faces()), 6);
+  for (auto f : fan.mesh.faces()) {
+    int c = 0;
+    for (auto v : fan.mesh.fv_range(f)) {
+      const Eigen::Vector2d w = uv_of.at({v.idx(), sector_of[f.idx()]});
+      fan.param.corner_uv(f.idx(), 2 * c) = w.x(), fan.param.corner_uv(f.idx(), 2 * c + 1) = w.y();
+      ++c;
+    }
+  }
+  return fan;
+}
+
 }  // namespace lq::test

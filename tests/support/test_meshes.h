@@ -8,7 +8,11 @@
 
 #include <Eigen/Core>
 
+#include <map>
+#include <utility>
+
 #include "lq/mesh/mesh_types.h"
+#include "lq/mesh/parametrization.h"
 #include "lq/mesh/quad_mesh.h"
 
 namespace lq::test {
@@ -25,6 +29,16 @@ TriMesh make_torus(double R, double r, int nu, int nv);
 TriMesh make_cube(int n, double size = 1.0);
 //! \brief An open cylinder of the given radius and height around z, nu around by nv along.
 TriMesh make_cylinder(double radius, double height, int nu, int nv);
+//! \brief A planar fan of k sectors around a centre vertex, each its own chart [0,K]² of r by r
+//! mesh squares (s along ray i, t along ray i+1); across each ray the charts differ by a quarter
+//! turn, so the centre is a cone of valence k. interior maps (sector, a·100 + b) to the mesh
+//! vertex off the rays at (a, b) of that sector's r by r lattice.
+struct ConeFan {
+  TriMesh mesh;
+  Parametrization param;
+  std::map<std::pair<int, int>, int> interior;
+};
+ConeFan make_cone_fan(int k, int K, int r);
 //! \brief Points and triangles as a file stores them (no connectivity built).
 struct TriangleSoup {
   std::vector<Eigen::Vector3d> points;

@@ -64,67 +64,6 @@ int flipped(const Parametrization& P) {
   return n;
 }
 
-struct Fan {
-  TriMesh mesh;
-  Parametrization P;
-  std::map<std::pair<int, int>, int> interior;  // (sector, a * 100 + b) -> vertex
-};
-// k sectors around a cone at the centre, each its own chart [0,K]^2 of r by r mesh squares; across
-// each ray the charts differ by a quarter turn (as in extract_quads_test.cpp's FanExtract).
-// interior holds the vertices off the rays.
-Fan make_fan(int k, int K, int r) {
-  std::map<std::array<int, 3>, int> index;
-  std::vector<Eigen::Vector3d> pts;
-  std::map<std::pair<int, int>, Eigen::Vector2d> uv_of;
-  Fan fan;
-  auto ray = [&](int j) { const double a = 2 * M_PI * j / k; return Eigen::Vector3d(std::cos(a), std::sin(a), 0); };
-  auto vertex = [&](int i, int a, int b) {
-    std::array<int, 3> key;
-    if (a == 0 && b == 0) key = {-1, 0, 0};
-    else if (b == 0) key = {(i % k), a, -1};
-    else if (a == 0) key = {((i + 1) % k), b, -1};
-    else key = {100 + i, a, b};
-    auto it = index.find(key);
-    int id;
-    if (it == index.end()) {
-      const double s = double(a) / r, t = double(b) / r;
-      const Eigen::Vector3d d = 1.3 * (ray(i) + ray(i + 1)).normalized();
-      pts.push_back(s * (1 - t) * ray(i) + s * t * d + (1 - s) * t * ray(i + 1));
-      id = index[key] = int(pts.size()) - 1;
-      if (a > 0 && b > 0) fan.interior[{i, a * 100 + b}] = id;
-    } else {
-      id = it->second;
-    }
-    uv_of[{id, i}] = Eigen::Vector2d(double(K) * a / r, double(K) * b / r);
-    return id;
-  };
-  std::vector<std::array<int, 3>> tris;
-  std::vector<int> sector_of;
-  for (int i = 0; i < k; ++i)
-    for (int a = 0; a < r; ++a)
-      for (int b = 0; b < r; ++b) {
-        const int v00 = vertex(i, a, b), v10 = vertex(i, a + 1, b), v11 = vertex(i, a + 1, b + 1), v01 = vertex(i, a, b + 1);
-        tris.push_back({v00, v10, v11});
-        tris.push_back({v00, v11, v01});
-        sector_of.push_back(i);
-        sector_of.push_back(i);
-      }
-  Eigen::MatrixX3d V(pts.size(), 3);
-  Eigen::MatrixX3i F(tris.size(), 3);
-  for (size_t i = 0; i < pts.size(); ++i) V.row(i) = pts[i].transpose();
-  for (size_t i = 0; i < tris.size(); ++i) F.row(i) << tris[i][0], tris[i][1], tris[i][2];
-  fan.mesh = mesh_from_soup(V, F);
-  fan.P.corner_uv.resize(Eigen::Index(fan.mesh.n_faces()), 6);
-  for (auto f : fan.mesh.faces()) {
-    int c = 0;
-    for (auto v : fan.mesh.fv_range(f)) {
-      const Eigen::Vector2d w = uv_of.at({v.idx(), sector_of[f.idx()]});
-      fan.P.corner_uv(f.idx(), 2 * c) = w.x(), fan.P.corner_uv(f.idx(), 2 * c + 1) = w.y();
-      ++c;
-    }
-  }
-  return fan;
-}
 
 // An 8 by 8 grid of the unit square mapped onto [0,4]^2: mesh vertices every half grid unit, the
 // even ones on integer points; the extraction is the 4 by 4 quad grid.
@@ -142,7 +81,7 @@ Parametrization half_unit_grid(const TriMesh& mesh, int n) {
   return P;
 }
 
-// The known answer of a fan of k sectors of K by K quads (make_fan): all quads, an open disk.
+// The known answer of a fan of k sectors of K by K quads (test::make_cone_fan): all quads, an open disk.
 void expect_fan_quads(const QuadMesh& q, const ExtractStats& st, int k, int K, const std::string& name) {
   Topo t = topo(q);
   EXPECT_EQ(t.face_sizes[4], k * K * K) << name;
@@ -155,7 +94,7 @@ void expect_fan_quads(const QuadMesh& q, const ExtractStats& st, int k, int K, c
 
 // The vertex of sector i of a fan at (a, b) mesh steps from the centre, moved to (u,v) in that
 // sector's chart.
-std::map<int, Eigen::Vector2d> fan_moves(const Fan& fan, const std::vector<std::array<int, 5>>& m) {
+std::map<int, Eigen::Vector2d> fan_moves(const test::ConeFan& fan, const std::vector<std::array<int, 5>>& m) {
   std::map<int, Eigen::Vector2d> out;
   for (const auto& [i, a, b, u, v] : m) out[fan.interior.at({i, a * 100 + b})] = Eigen::Vector2d(u, v);
   return out;
@@ -168,8 +107,8 @@ std::map<int, Eigen::Vector2d> fan_moves(const Fan& fan, const std::vector<std::
 // two quads open up.
 TEST(ConeCluster, TraceThroughZeroAreaCornersFindsItsSlotInTheFan) {
   const int k = 3, K = 2;
-  const Fan fan = make_fan(k, K, 4);
-  const Parametrization P = moved(fan.mesh, fan.P, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 0, 1}}));
+  const test::ConeFan fan = test::make_cone_fan(k, K, 4);
+  const Parametrization P = moved(fan.mesh, fan.param, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 0, 1}}));
   ASSERT_EQ(flipped(P), 0);
   ExtractStats st;
   const QuadMesh q = extract_quads(fan.mesh, P, {}, {}, &st);
@@ -199,8 +138,8 @@ TEST(ConeCluster, TraceThroughZeroAreaCornersFindsItsSlotInTheFan) {
 // arrival, the fan comes out whole; without the join two quads open up.
 TEST(ConeCluster, GridPointsWhoseTracesEndInOneSlotAreJoinedAsCopies) {
   const int k = 3, K = 2;
-  const Fan fan = make_fan(k, K, 4);
-  const Parametrization P = moved(fan.mesh, fan.P, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 1, 1}}));
+  const test::ConeFan fan = test::make_cone_fan(k, K, 4);
+  const Parametrization P = moved(fan.mesh, fan.param, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 1, 1}}));
   ASSERT_EQ(flipped(P), 1);
   ExtractStats st;
   const QuadMesh q = extract_quads(fan.mesh, P, {}, {}, &st);
@@ -209,7 +148,7 @@ TEST(ConeCluster, GridPointsWhoseTracesEndInOneSlotAreJoinedAsCopies) {
   expect_fan_quads(q, st, k, K, "fan");
   // The same join on the other sectors (the cone's charts differ by quarter turns).
   for (int i = 1; i < k; ++i) {
-    const Parametrization Pi = moved(fan.mesh, fan.P, fan_moves(fan, {{i, 1, 1, 0, 1}, {i, 1, 2, 1, 1}}));
+    const Parametrization Pi = moved(fan.mesh, fan.param, fan_moves(fan, {{i, 1, 1, 0, 1}, {i, 1, 2, 1, 1}}));
     ExtractStats si;
     const QuadMesh qi = extract_quads(fan.mesh, Pi, {}, {}, &si);
     EXPECT_EQ(si.shared_arrival_joins, 1) << "sector " << i;
@@ -222,8 +161,8 @@ TEST(ConeCluster, GridPointsWhoseTracesEndInOneSlotAreJoinedAsCopies) {
 // counted, so the guard is what decides.
 TEST(ConeCluster, SharedArrivalJoinsOnlyCopiesWithinTheCopyDistance) {
   const int k = 3, K = 2;
-  const Fan fan = make_fan(k, K, 4);
-  const Parametrization P = moved(fan.mesh, fan.P, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 1, 1}}));
+  const test::ConeFan fan = test::make_cone_fan(k, K, 4);
+  const Parametrization P = moved(fan.mesh, fan.param, fan_moves(fan, {{0, 1, 1, 0, 1}, {0, 1, 2, 1, 1}}));
   ExtractStats st;
   extract_quads(fan.mesh, P, {}, {}, &st);
   ASSERT_EQ(st.shared_arrival_joins, 1);
@@ -251,8 +190,8 @@ TEST(ConeCluster, TwoEdgesOfAPointToOneCopySetAreOneEdge) {
   };
   for (const Case& c : {Case{3, {{2, 2, 1, 1, 2}}, 2}, Case{6, {{1, 2, 3, 0, 1}, {1, 1, 2, 1, 1}}, 1}}) {
     const int K = 2;
-    const Fan fan = make_fan(c.k, K, 4);
-    const Parametrization P = moved(fan.mesh, fan.P, fan_moves(fan, c.moves));
+    const test::ConeFan fan = test::make_cone_fan(c.k, K, 4);
+    const Parametrization P = moved(fan.mesh, fan.param, fan_moves(fan, c.moves));
     const std::string name = "k=" + std::to_string(c.k);
     ASSERT_EQ(flipped(P), c.flips) << name;
     ExtractStats st;
