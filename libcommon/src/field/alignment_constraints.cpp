@@ -35,11 +35,9 @@ const char* to_string(FieldAlignment alignment) {
   return "?";
 }
 
-AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::MatrixX3d& normals,
-                                           const Eigen::MatrixX3d& reference,
-                                           const AlignmentOptions& options, double sigma,
-                                           const Progress& progress,
-                                           const Eigen::VectorXd* boundary_rotation) {
+namespace {
+
+void check_options(const AlignmentOptions& options) {
   if (!(options.anisotropy_threshold >= 0 && options.anisotropy_threshold <= 1))
     throw InputError("anisotropy threshold must be in [0, 1], got " +
                      std::to_string(options.anisotropy_threshold));
@@ -47,14 +45,10 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
     throw InputError("min curvature must be finite and >= 0");
   if (!(options.curvature_yield_deg >= 0) || !std::isfinite(options.curvature_yield_deg))
     throw InputError("curvature yield angle must be finite and >= 0");
-  const int nf = static_cast<int>(mesh.n_faces());
-  AlignmentConstraints out;
-  out.constrained.assign(nf, 0);
-  out.theta = Eigen::VectorXd::Zero(nf);
-  out.feature_edge.assign(mesh.n_edges(), 0);
+}
 
-  const bool features = options.mode == FieldAlignment::Features || options.mode == FieldAlignment::Both;
-  const bool curvature = options.mode == FieldAlignment::Curvature || options.mode == FieldAlignment::Both;
+// The feature edges (detected or given), without the spurs no map keeps as iso-lines.
+void mark_features(const TriMesh& mesh, const AlignmentOptions& options, bool features, AlignmentConstraints& out) {
   if (features) {
     out.feature_edge = options.feature_edges.empty()
                            ? sharp_edges(mesh, options.feature_angle_deg)
@@ -63,8 +57,13 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
   } else if (!options.feature_edges.empty()) {
     edges_from_vertex_pairs(mesh, options.feature_edges);  // still validate what the user gave
   }
+}
 
-  // Edge constraints: the longest boundary or feature edge of each face decides.
+// Edge constraints: the longest boundary or feature edge of each face decides.
+void constrain_by_edges(const TriMesh& mesh, const Eigen::MatrixX3d& normals, const Eigen::MatrixX3d& reference,
+                        const AlignmentOptions& options, const Eigen::VectorXd* boundary_rotation,
+                        AlignmentConstraints& out) {
+  const int nf = static_cast<int>(mesh.n_faces());
   std::vector<double> best_length(nf, -1.0);
   std::vector<char> by_boundary(nf, 0);
   for (auto e : mesh.edges()) {
@@ -91,43 +90,67 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
   }
   for (int f = 0; f < nf; ++f)
     if (out.constrained[f]) (by_boundary[f] ? out.boundary_faces : out.feature_faces)++;
+}
 
-  if (curvature) {
-    const double radius = options.curvature_radius >= 0 ? options.curvature_radius : 2.0 * sigma;
-    const PrincipalCurvature pc = principal_curvature(mesh, normals, radius, progress);
-    const double diag = bounding_box_diagonal(mesh);
-    // Near a feature the crosses follow the feature: a curvature direction there (the fillet of a
-    // CAD edge, the corner where three features meet) would fight it within one grid cell.
-    const Eigen::VectorXd to_feature = distance_to_edges(mesh, out.feature_edge, radius);
-    // Farther away, a principal direction that disagrees with the field the features (and
-    // boundaries) impose on their patch would twist the field between the two, and the
-    // features' integer iso-lines cannot follow the twist: the features decide there too.
-    Eigen::VectorXd edge_field;
-    const bool yield = out.feature_faces > 0 && options.curvature_yield_deg < 45;
-    if (yield) {
-      const Eigen::VectorXd kappa = transport_angles(mesh, normals, reference);
-      edge_field = smoothest_field(mesh, kappa, Eigen::VectorXd::Ones(mesh.n_edges()), face_areas(mesh),
-                                   out.constrained, out.theta, progress);
-    }
-    const double tolerance = options.curvature_yield_deg * M_PI / 180;
-    for (int f = 0; f < nf; ++f) {
-      if (out.constrained[f]) continue;
-      bool near_feature = false;
-      for (auto v : mesh.fv_range(mesh.face_handle(f))) near_feature |= std::isfinite(to_feature[v.idx()]);
-      if (near_feature) continue;
-      if (pc.anisotropy[f] < options.anisotropy_threshold) continue;
-      if (std::abs(pc.eigenvalues(f, 0)) * diag < options.min_curvature) continue;
-      const double theta = signed_angle(reference.row(f).transpose(), pc.direction.row(f).transpose(),
-                                        normals.row(f).transpose());
-      if (yield && std::abs(cross_angle(edge_field[f], theta)) > tolerance) {
-        ++out.curvature_yielded;
-        continue;
-      }
-      out.constrained[f] = 1;
-      out.theta[f] = theta;
-      ++out.curvature_faces;
-    }
+// Principal curvature directions on the faces no edge constrains, where clearly anisotropic.
+void constrain_by_curvature(const TriMesh& mesh, const Eigen::MatrixX3d& normals, const Eigen::MatrixX3d& reference,
+                            const AlignmentOptions& options, double sigma, const Progress& progress,
+                            AlignmentConstraints& out) {
+  const int nf = static_cast<int>(mesh.n_faces());
+  const double radius = options.curvature_radius >= 0 ? options.curvature_radius : 2.0 * sigma;
+  const PrincipalCurvature pc = principal_curvature(mesh, normals, radius, progress);
+  const double diag = bounding_box_diagonal(mesh);
+  // Near a feature the crosses follow the feature: a curvature direction there (the fillet of a
+  // CAD edge, the corner where three features meet) would fight it within one grid cell.
+  const Eigen::VectorXd to_feature = distance_to_edges(mesh, out.feature_edge, radius);
+  // Farther away, a principal direction that disagrees with the field the features (and
+  // boundaries) impose on their patch would twist the field between the two, and the
+  // features' integer iso-lines cannot follow the twist: the features decide there too.
+  Eigen::VectorXd edge_field;
+  const bool yield = out.feature_faces > 0 && options.curvature_yield_deg < 45;
+  if (yield) {
+    const Eigen::VectorXd kappa = transport_angles(mesh, normals, reference);
+    edge_field = smoothest_field(mesh, kappa, Eigen::VectorXd::Ones(mesh.n_edges()), face_areas(mesh),
+                                 out.constrained, out.theta, progress);
   }
+  const double tolerance = options.curvature_yield_deg * M_PI / 180;
+  for (int f = 0; f < nf; ++f) {
+    if (out.constrained[f]) continue;
+    bool near_feature = false;
+    for (auto v : mesh.fv_range(mesh.face_handle(f))) near_feature |= std::isfinite(to_feature[v.idx()]);
+    if (near_feature) continue;
+    if (pc.anisotropy[f] < options.anisotropy_threshold) continue;
+    if (std::abs(pc.eigenvalues(f, 0)) * diag < options.min_curvature) continue;
+    const double theta = signed_angle(reference.row(f).transpose(), pc.direction.row(f).transpose(),
+                                      normals.row(f).transpose());
+    if (yield && std::abs(cross_angle(edge_field[f], theta)) > tolerance) {
+      ++out.curvature_yielded;
+      continue;
+    }
+    out.constrained[f] = 1;
+    out.theta[f] = theta;
+    ++out.curvature_faces;
+  }
+}
+
+}  // namespace
+
+AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::MatrixX3d& normals,
+                                           const Eigen::MatrixX3d& reference,
+                                           const AlignmentOptions& options, double sigma,
+                                           const Progress& progress,
+                                           const Eigen::VectorXd* boundary_rotation) {
+  check_options(options);
+  const int nf = static_cast<int>(mesh.n_faces());
+  AlignmentConstraints out;
+  out.constrained.assign(nf, 0);
+  out.theta = Eigen::VectorXd::Zero(nf);
+  out.feature_edge.assign(mesh.n_edges(), 0);
+  const bool features = options.mode == FieldAlignment::Features || options.mode == FieldAlignment::Both;
+  const bool curvature = options.mode == FieldAlignment::Curvature || options.mode == FieldAlignment::Both;
+  mark_features(mesh, options, features, out);
+  constrain_by_edges(mesh, normals, reference, options, boundary_rotation, out);
+  if (curvature) constrain_by_curvature(mesh, normals, reference, options, sigma, progress, out);
   return out;
 }
 
