@@ -7,6 +7,14 @@ namespace lq::formats {
 nlohmann::json field_stats_json(const FieldStats& st) {
   nlohmann::json by_index = nlohmann::json::object();
   for (const auto& [q, n] : st.singularities_by_quarters) by_index[std::to_string(q / 4.0)] = n;
+  nlohmann::json pairs = nlohmann::json::array();
+  int forced = 0;
+  for (const ClosePair& p : st.close_pairs) {
+    forced += p.forced ? 1 : 0;
+    pairs.push_back({{"vertices", {p.a, p.b}}, {"distance", p.distance}, {"index_sum", p.quarters / 4.0},
+                     {"cluster_index_sum", p.cluster_quarters / 4.0}, {"cluster_cones", p.cluster_cones},
+                     {"curvature_quarter_turns", p.curvature_quarters}, {"forced", p.forced}});
+  }
   return {{"vertices", st.vertices}, {"edges", st.edges}, {"faces", st.faces},
           {"boundary_loops", st.boundary_loops}, {"euler_characteristic", st.euler_characteristic},
           {"singularity_count", st.singularities}, {"singularities_by_index", by_index},
@@ -29,8 +37,11 @@ nlohmann::json field_stats_json(const FieldStats& st) {
           {"seconds_index", st.seconds_index}, {"seconds", st.seconds},
           {"cone_spacing_model_units", st.spacing}, {"cone_pairs_found", st.cone_pairs_found},
           {"cones_cancelled", st.cones_cancelled}, {"cones_moved", st.cones_moved},
+          {"cones_moved_unforced", st.cones_moved_unforced},
           {"nearest_cone_min", st.nearest_cone_min}, {"nearest_cone_median", st.nearest_cone_median},
-          {"cones_below_spacing", st.cones_below_spacing}, {"cone_distance_unit", st.unit}};
+          {"cones_below_spacing", st.cones_below_spacing}, {"cone_distance_unit", st.unit},
+          {"close_cone_pairs", pairs}, {"close_cone_pairs_forced", forced},
+          {"cones_below_spacing_unforced", st.cones_below_spacing_unforced}};
 }
 
 nlohmann::json singularities_json(const TriMesh& mesh, const CrossField& field) {

@@ -75,6 +75,9 @@ void add_options(CLI::App& app, FieldCli& c) {
                  "Cancel opposite-sign cone pairs closer than this many s (target edge length from the input's "
                  "sidecar); 0 = off")
       ->capture_default_str()->check(cli::non_negative());
+  app.add_flag("--move-unforced-cones", options.move_unforced_cones,
+               "After the spreading, move one cone of every pair closer than the spacing that the filtered "
+               "curvature around it does not force (the sidecar's close_cone_pairs) to the nearest free vertex");
   app.add_flag("--no-boundary-alignment", c.no_boundary, "Do not align the crosses of boundary faces to the boundary");
   app.add_option("--solver", c.solver, "miq (default: mixed-integer, greedy rounding, the paper's) or smoothest "
                                      "(globally smoothest field, Knöppel et al. 2013, jumps by rounding; faster)")
@@ -137,7 +140,7 @@ nlohmann::json field_parameters(const FieldCli& c, const nlohmann::json& up) {
                      {"round_per_step", options.rounding.variables_per_step},
                      {"multiple_rounding", options.rounding.multiple_rounding_threshold}, {"sigma", c.sigma},
                      {"boundary_sigma", options.boundary_sigma}, {"cone_spacing", options.cone_spacing},
-                     {"strict", c.strict}};
+                     {"move_unforced_cones", options.move_unforced_cones}, {"strict", c.strict}};
   return params;
 }
 

@@ -116,7 +116,7 @@ void solve_angles(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen
 // field's angles and jumps).
 VertexIndices field_indices(const TriMesh& mesh, const Eigen::VectorXd& kappa,
                             const Eigen::VectorXd& weights, const AlignmentConstraints& align,
-                            const BoundaryTurning& turning, const Eigen::VectorXd& K,
+                            const BoundaryTurning& turning, const Eigen::VectorXd& K, bool move_unforced,
                             const Progress& progress, CrossField& field, FieldStats& st) {
   VertexIndices idx = vertex_indices(mesh, field.normals, field.reference, field.theta, kappa,
                                      field.period_jump, K, &turning.filtered);
@@ -124,8 +124,10 @@ VertexIndices field_indices(const TriMesh& mesh, const Eigen::VectorXd& kappa,
     report(progress, 0.92, "field: cone spacing");
     ConeSpacingOptions spacing;
     spacing.spacing = st.spacing;
+    spacing.move_unforced = move_unforced;
     const ConeSpacingResult r = cancel_close_cone_pairs(mesh, kappa, weights, align.constrained, idx.quarters,
-                                                        field.theta, field.period_jump, spacing);
+                                                        field.theta, field.period_jump, spacing, &K);
+    st.cones_moved_unforced = r.unforced_moved;
     st.cone_pairs_found = r.pairs_found;
     st.cones_cancelled = 2 * r.pairs_cancelled;
     st.cones_moved = r.cones_moved;
@@ -136,9 +138,26 @@ VertexIndices field_indices(const TriMesh& mesh, const Eigen::VectorXd& kappa,
   return idx;
 }
 
+// Cones closer than the spacing to their nearest cone whose pair with it is not forced.
+int count_unforced_crowded_cones(const TriMesh& mesh, const std::vector<Singularity>& cones,
+                                 const std::vector<ClosePair>& pairs) {
+  int n = 0;
+  for (const Singularity& c : cones) {
+    const ClosePair* nearest = nullptr;
+    double best = 0;
+    for (const ClosePair& p : pairs) {
+      if (p.a != c.vertex && p.b != c.vertex) continue;
+      const auto q = mesh.point(VertexHandle(p.a == c.vertex ? p.b : p.a)) - mesh.point(VertexHandle(c.vertex));
+      if (!nearest || q.norm() < best) { nearest = &p; best = q.norm(); }
+    }
+    n += nearest && !nearest->forced ? 1 : 0;
+  }
+  return n;
+}
+
 // Energy, deviation, the singularities and their spacing figures.
 void record_singularities(const TriMesh& mesh, const Eigen::VectorXd& kappa,
-                          const Eigen::VectorXd& weights, const VertexIndices& idx,
+                          const Eigen::VectorXd& weights, const Eigen::VectorXd& K, const VertexIndices& idx,
                           CrossField& field, FieldStats& st) {
   const Eigen::VectorXd gamma = field_deviation(mesh, field.theta, kappa, field.period_jump);
   for (auto e : mesh.edges()) {
@@ -160,6 +179,8 @@ void record_singularities(const TriMesh& mesh, const Eigen::VectorXd& kappa,
     st.nearest_cone_min = nd.min;
     st.nearest_cone_median = nd.median;
     st.cones_below_spacing = nd.below;
+    st.close_pairs = close_cone_pairs(mesh, K, field.singularities, st.unit, st.spacing > 0 ? st.spacing : st.unit);
+    st.cones_below_spacing_unforced = count_unforced_crowded_cones(mesh, field.singularities, st.close_pairs);
   }
   st.worst_index_deviation = idx.worst_deviation;
 }
@@ -210,8 +231,9 @@ CrossField compute_cross_field(const TriMesh& mesh, const Eigen::MatrixX3d& filt
   const Eigen::VectorXd K = gaussian_curvature(mesh, field.normals, &turning.filtered);
   st.unit = options.edge_length > 0 ? options.edge_length : 2 * options.sigma;
   st.spacing = options.cone_spacing * st.unit;
-  const VertexIndices idx = field_indices(mesh, kappa, weights, align, turning, K, progress, field, st);
-  record_singularities(mesh, kappa, weights, idx, field, st);
+  const VertexIndices idx = field_indices(mesh, kappa, weights, align, turning, K, options.move_unforced_cones,
+                                         progress, field, st);
+  record_singularities(mesh, kappa, weights, K, idx, field, st);
   st.effective_euler_characteristic = K.sum() / (2.0 * M_PI);
   st.seconds_index = since(t);
 

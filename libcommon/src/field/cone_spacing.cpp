@@ -236,12 +236,75 @@ int spread_crowded_cones(const TriMesh& mesh, const Eigen::VectorXd& kappa, cons
   return moved;
 }
 
+std::vector<Singularity> cones_of(const std::vector<int>& quarters) {
+  std::vector<Singularity> cones;
+  for (size_t v = 0; v < quarters.size(); ++v)
+    if (quarters[v] != 0) cones.push_back({static_cast<int>(v), quarters[v]});
+  return cones;
+}
+
+// Move the cone a to the nearest vertex (along passable edges, within the unforced reach) that
+// is at least one spacing from every other cone; false if no candidate passes the energy rule.
+bool move_cone_away(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen::VectorXd& weights,
+                    const std::vector<char>& fixed, int a, std::vector<int>& quarters, Eigen::VectorXd& theta,
+                    std::vector<int>& period_jump, const ConeSpacingOptions& options) {
+  if (mesh.is_boundary(mesh.vertex_handle(a)) || std::abs(quarters[a]) != 1) return false;
+  const std::vector<Singularity> cones = cones_of(quarters);
+  const Reach r = dijkstra(mesh, fixed, {a}, options.unforced_reach * options.spacing, false);
+  std::vector<std::pair<double, int>> targets;
+  for (auto v : mesh.vertices()) {
+    const int c = v.idx();
+    if (!(r.dist[c] < kInf) || c == a || mesh.is_boundary(v) || quarters[c] != 0) continue;
+    bool free = true;
+    for (const Singularity& b : cones) free &= b.vertex == a || distance(mesh, b.vertex, c) >= options.spacing;
+    if (free) targets.push_back({r.dist[c], c});
+  }
+  std::sort(targets.begin(), targets.end());
+  const int sign = quarters[a] > 0 ? 1 : -1;
+  for (size_t k = 0; k < targets.size() && k < static_cast<size_t>(options.unforced_tries); ++k) {
+    const int c = targets[k].second;
+    if (!try_transfer(mesh, kappa, weights, fixed, r, a, c, sign, theta, period_jump, options)) continue;
+    quarters[c] = quarters[a];
+    quarters[a] = 0;
+    return true;
+  }
+  return false;
+}
+
+// Move one cone out of each close pair the curvature does not force, recomputing the pairs
+// after every move (a move can settle the neighbouring pairs too).
+int move_unforced_cones(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen::VectorXd& weights,
+                        const std::vector<char>& fixed, const Eigen::VectorXd& curvature,
+                        std::vector<int>& quarters, Eigen::VectorXd& theta, std::vector<int>& period_jump,
+                        const ConeSpacingOptions& options) {
+  std::vector<char> failed(mesh.n_vertices(), 0);
+  int moved = 0;
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (const ClosePair& pair : close_cone_pairs(mesh, curvature, cones_of(quarters), 1.0, options.spacing)) {
+      if (pair.forced) continue;
+      for (int a : {pair.a, pair.b}) {
+        if (failed[a]) continue;
+        if (move_cone_away(mesh, kappa, weights, fixed, a, quarters, theta, period_jump, options)) {
+          progress = true;
+          break;
+        }
+        failed[a] = 1;
+      }
+      if (progress) break;
+    }
+    moved += progress ? 1 : 0;
+  }
+  return moved;
+}
+
 }  // namespace
 
 ConeSpacingResult cancel_close_cone_pairs(const TriMesh& mesh, const Eigen::VectorXd& kappa,
                                           const Eigen::VectorXd& weights, const std::vector<char>& fixed,
                                           std::vector<int>& quarters, Eigen::VectorXd& theta,
-                                          std::vector<int>& period_jump, const ConeSpacingOptions& options) {
+                                          std::vector<int>& period_jump, const ConeSpacingOptions& options,
+                                          const Eigen::VectorXd* curvature) {
   ConeSpacingResult out;
   if (!(options.spacing > 0)) return out;
   std::vector<char> used(mesh.n_vertices(), 0);
@@ -259,6 +322,10 @@ ConeSpacingResult cancel_close_cone_pairs(const TriMesh& mesh, const Eigen::Vect
     }
   }
   if (options.spread) out.cones_moved = spread_crowded_cones(mesh, kappa, weights, fixed, quarters, theta, period_jump, options);
+  if (options.move_unforced && curvature) {
+    out.unforced_moved = move_unforced_cones(mesh, kappa, weights, fixed, *curvature, quarters, theta, period_jump, options);
+    out.cones_moved += out.unforced_moved;
+  }
   return out;
 }
 
@@ -282,4 +349,56 @@ NearestConeDistances nearest_cone_distances(const TriMesh& mesh, const std::vect
   return out;
 }
 
+bool curvature_forces(int cluster_quarters, double curvature_quarters) {
+  if (cluster_quarters == 0) return false;
+  const int sign = cluster_quarters > 0 ? 1 : -1;
+  return std::lround(sign * curvature_quarters) >= std::abs(cluster_quarters);
+}
+
+std::vector<ClosePair> close_cone_pairs(const TriMesh& mesh, const Eigen::VectorXd& curvature,
+                                        const std::vector<Singularity>& cones, double unit, double threshold) {
+  std::vector<ClosePair> out;
+  if (cones.size() < 2 || !(unit > 0) || !(threshold > 0)) return out;
+  std::vector<int> quarters(mesh.n_vertices(), 0);
+  for (const Singularity& c : cones) quarters[c.vertex] = c.quarters;
+  std::vector<std::pair<int, int>> pairs;
+  for (const Singularity& c : cones) {
+    int best = -1;
+    double best_d = kInf;
+    for (const Singularity& o : cones)
+      if (o.vertex != c.vertex && distance(mesh, c.vertex, o.vertex) < best_d) {
+        best_d = distance(mesh, c.vertex, o.vertex);
+        best = o.vertex;
+      }
+    if (best >= 0 && best_d < threshold) pairs.push_back(std::minmax(c.vertex, best));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (const auto& [a, b] : pairs) {
+    ClosePair p;
+    p.a = a;
+    p.b = b;
+    p.distance = distance(mesh, a, b) / unit;
+    p.quarters = quarters[a] + quarters[b];
+    const Reach r = dijkstra(mesh, {}, {a, b}, threshold, true);
+    double k = 0;
+    for (auto v : mesh.vertices()) {
+      if (!(r.dist[v.idx()] < kInf)) continue;
+      k += curvature[v.idx()];
+      if (quarters[v.idx()] != 0) {
+        p.cluster_quarters += quarters[v.idx()];
+        ++p.cluster_cones;
+      }
+    }
+    p.curvature_quarters = k / (M_PI / 2);
+    p.forced = curvature_forces(p.cluster_quarters, p.curvature_quarters);
+    out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(), [](const ClosePair& x, const ClosePair& y) {
+    return std::tie(x.distance, x.a, x.b) < std::tie(y.distance, y.a, y.b);
+  });
+  return out;
+}
+
 }  // namespace lq
+

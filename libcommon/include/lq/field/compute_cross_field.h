@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "lq/field/alignment_constraints.h"
+#include "lq/field/cone_spacing.h"
 #include "lq/field/cross_field.h"
 #include "lq/field/smoothness_weights.h"
 #include "lq/mesh/mesh_types.h"
@@ -52,6 +53,9 @@ struct FieldOptions {
   //! Opposite-sign cone pairs closer than cone_spacing x s are cancelled (lq/field/cone_spacing.h);
   //! 0 = off. Units of s.
   double cone_spacing = 1.0;
+  //! After the spreading, move a cone out of every close pair the curvature does not force
+  //! (ConeSpacingOptions::move_unforced).
+  bool move_unforced_cones = false;
   //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h). Multiple rounding
   //! (rounding.multiple_rounding_threshold, lq-field --multiple-rounding) is off by default: it
   //! takes far fewer rounding steps, but the re-factorizations it needs cost as much as the
@@ -77,11 +81,16 @@ struct FieldStats {
   int cone_pairs_found = 0;      //!< opposite-sign cone pairs closer than the spacing after the solve
   int cones_cancelled = 0;       //!< cones removed by cancelling pairs (two per pair)
   int cones_moved = 0;           //!< crowded cones moved at least one spacing from the others
+  int cones_moved_unforced = 0;  //!< of those, moved out of pairs the curvature does not force
   double spacing = 0;            //!< the spacing threshold, model units (0 = off)
   double unit = 0;               //!< s, model units, the unit of the nearest-cone distances
   double nearest_cone_min = 0;   //!< smallest distance from a cone to its nearest cone, units of s
   double nearest_cone_median = 0;  //!< median of those distances, units of s
-  int cones_below_spacing = 0;   //!< cones with another cone closer than the spacing (s when off)  //!< largest distance of an unrounded index from a quarter
+  int cones_below_spacing = 0;   //!< cones with another cone closer than the spacing (s when off)
+  //! Each crowded cone with its nearest cone, and whether the curvature there forces them
+  //! (lq/field/cone_spacing.h, close_cone_pairs).
+  std::vector<ClosePair> close_pairs;
+  int cones_below_spacing_unforced = 0;  //!< crowded cones whose pair with their nearest cone is not forced
   int constrained_faces = 0, boundary_faces = 0, feature_faces = 0, curvature_faces = 0;
   int curvature_yielded = 0;  //!< anisotropic faces left free where they fight the features (alignment_constraints.h)
   int feature_edges = 0;        //!< feature edges used for alignment
