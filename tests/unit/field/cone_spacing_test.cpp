@@ -165,6 +165,100 @@ TEST(ConeSpacing, ClusterOfThreeIsSpreadToTheSpacing) {
   EXPECT_GE(nd.min, 1.0);
 }
 
+TEST(ConeSpacing, CurvatureForcesOnlyTheIndexItCovers) {
+  EXPECT_TRUE(curvature_forces(-2, -1.6)) << "-1.6 quarter turns round to the cluster's -2";
+  EXPECT_FALSE(curvature_forces(-3, -1.7)) << "one cone more than the curvature holds";
+  EXPECT_TRUE(curvature_forces(2, 4.3));
+  EXPECT_FALSE(curvature_forces(2, -2.0)) << "curvature of the other sign";
+  EXPECT_FALSE(curvature_forces(0, 0.0)) << "an opposite-sign pair cancels, whatever the curvature";
+  EXPECT_FALSE(curvature_forces(0, 3.0));
+}
+
+TEST(ConeSpacing, CubeCornersCloserThanTheThresholdAreForced) {
+  // The eight corners of the unit cube carry +1/4 each and all of its curvature (pi/2 each):
+  // with a threshold of 1.5 every corner's nearest corner (1 apart) is too close, and every pair
+  // is forced: the curvature within 1.5 of the pair is exactly the index of its corners.
+  const TriMesh mesh = test::make_cube(6);
+  const Eigen::VectorXd K = gaussian_curvature(mesh, face_normals(mesh));
+  std::vector<Singularity> corners;
+  for (auto v : mesh.vertices())
+    if (std::abs(K[v.idx()] - M_PI / 2) < 1e-9) corners.push_back({v.idx(), 1});
+  ASSERT_EQ(corners.size(), 8u);
+  const std::vector<ClosePair> pairs = close_cone_pairs(mesh, K, corners, 1.0, 1.5);
+  ASSERT_FALSE(pairs.empty());
+  for (const ClosePair& p : pairs) {
+    EXPECT_NEAR(p.distance, 1.0, 1e-9);
+    EXPECT_EQ(p.quarters, 2);
+    EXPECT_EQ(p.cluster_quarters, p.cluster_cones);
+    EXPECT_NEAR(p.curvature_quarters, p.cluster_quarters, 1e-6);
+    EXPECT_TRUE(p.forced);
+  }
+  EXPECT_TRUE(close_cone_pairs(mesh, K, corners, 1.0, 0.9).empty()) << "no corner within 0.9 of another";
+}
+
+TEST(ConeSpacing, UnforcedConesOnAFlatSquareAreMovedApart) {
+  // Three +1/4 planted within 0.5 s on a flat square (no curvature there): every close pair is
+  // unforced, and with the spreading off the unforced move alone takes them one spacing apart.
+  const TriMesh mesh = test::make_grid(60, 60, 1.0, 1.0);
+  const double s = 0.2;
+  FieldOptions o;
+  o.cone_spacing = 0;
+  const CrossField field = compute_cross_field(mesh, face_normals(mesh), o);
+  std::vector<int> p = field.period_jump;
+  const double cluster[3][2] = {{0.5, 0.5}, {0.55, 0.5}, {0.5, 0.55}};
+  const double partner[3][2] = {{0.2, 0.2}, {0.8, 0.2}, {0.2, 0.8}};
+  for (int k = 0; k < 3; ++k)
+    plant_pair(mesh, p, nearest_vertex(mesh, cluster[k][0], cluster[k][1]), nearest_vertex(mesh, partner[k][0], partner[k][1]));
+  const Eigen::VectorXd kappa = transport_angles(mesh, field.normals, field.reference);
+  Eigen::VectorXd theta = smoothest_angles(mesh, kappa, field.constrained, field.theta, p);
+  const Eigen::VectorXd K = gaussian_curvature(mesh, field.normals);
+  std::vector<int> q = vertex_indices(mesh, field.normals, field.reference, theta, kappa, p, K).quarters;
+  auto cones_of = [&](const std::vector<int>& quarters) {
+    std::vector<Singularity> c;
+    for (size_t v = 0; v < quarters.size(); ++v)
+      if (quarters[v]) c.push_back({int(v), quarters[v]});
+    return c;
+  };
+  const std::vector<ClosePair> before = close_cone_pairs(mesh, K, cones_of(q), s, s);
+  ASSERT_FALSE(before.empty());
+  for (const ClosePair& c : before) EXPECT_FALSE(c.forced) << "flat: no curvature holds the cluster";
+
+  ConeSpacingOptions spacing;
+  spacing.spacing = s;
+  spacing.spread = false;
+  spacing.move_unforced = true;
+  const ConeSpacingResult r = cancel_close_cone_pairs(mesh, kappa, Eigen::VectorXd::Ones(mesh.n_edges()),
+                                                      field.constrained, q, theta, p, spacing, &K);
+  EXPECT_GE(r.unforced_moved, 2);
+  EXPECT_EQ(r.cones_moved, r.unforced_moved);
+  const std::vector<int> again = vertex_indices(mesh, field.normals, field.reference, theta, kappa, p, K).quarters;
+  EXPECT_EQ(again, q) << "the indices follow the new jumps";
+  EXPECT_EQ(cones_of(again).size(), 10u);
+  EXPECT_TRUE(close_cone_pairs(mesh, K, cones_of(again), s, s).empty());
+}
+
+TEST(ConeSpacing, ForcedCornersAreNotMoved) {
+  // The cube's corners with a spacing of 1.5: all close, all forced; the unforced move leaves
+  // the field as it is.
+  const TriMesh mesh = test::make_cube(6);
+  FieldOptions o;
+  o.cone_spacing = 0;
+  CrossField field = compute_cross_field(mesh, face_normals(mesh), o);
+  ASSERT_EQ(field.singularities.size(), 8u);
+  const Eigen::VectorXd kappa = transport_angles(mesh, field.normals, field.reference);
+  const Eigen::VectorXd K = gaussian_curvature(mesh, field.normals);
+  std::vector<int> q = vertex_indices(mesh, field.normals, field.reference, field.theta, kappa, field.period_jump, K).quarters;
+  const std::vector<int> p0 = field.period_jump;
+  ConeSpacingOptions spacing;
+  spacing.spacing = 1.5;
+  spacing.spread = false;
+  spacing.move_unforced = true;
+  const ConeSpacingResult r = cancel_close_cone_pairs(mesh, kappa, Eigen::VectorXd::Ones(mesh.n_edges()),
+                                                      field.constrained, q, field.theta, field.period_jump, spacing, &K);
+  EXPECT_EQ(r.unforced_moved, 0);
+  EXPECT_EQ(field.period_jump, p0);
+}
+
 TEST(ConeSpacing, PairFartherThanTheSpacingStays) {
   const TriMesh mesh = test::make_grid(20, 20, 1.0, 1.0);
   FieldOptions o;
