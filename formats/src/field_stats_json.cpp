@@ -26,6 +26,7 @@ nlohmann::json field_stats_json(const FieldStats& st) {
           {"constrained_faces", st.constrained_faces}, {"boundary_faces", st.boundary_faces},
           {"feature_faces", st.feature_faces}, {"curvature_faces", st.curvature_faces},
           {"curvature_faces_yielded", st.curvature_yielded},
+          {"curvature_faces_small_patch", st.curvature_small_patch},
           {"feature_edges", st.feature_edges},
           {"feature_spurs_dropped", st.feature_spurs}, {"feature_spur_edges_dropped", st.feature_spur_edges},
           {"feature_wedges_left", st.feature_wedges_left}, {"integer_variables", st.integer_variables},

@@ -66,6 +66,10 @@ void add_options(CLI::App& app, FieldCli& c) {
                  "With --alignment both: curvature constraints only where the principal direction is within this "
                  "many degrees of the field the features alone give (45 = keep them all)")
       ->capture_default_str()->check(cli::non_negative());
+  app.add_option("--curvature-min-patch", a.curvature_min_patch,
+                 "Leave free every connected patch of curvature-aligned faces smaller than this many (2σ)² "
+                 "(about one grid cell at the default σ = s/2); 0 = keep them all")
+      ->capture_default_str()->check(cli::non_negative());
   app.add_option("--curvature-radius", a.curvature_radius,
                  "Shape operator neighbourhood radius, model units (default 2σ, the normal filter's ball; 0 = one ring)")->check(cli::non_negative());
   app.add_option("--boundary-sigma", options.boundary_sigma,
@@ -136,6 +140,7 @@ nlohmann::json field_parameters(const FieldCli& c, const nlohmann::json& up) {
                      {"feature_edges", c.features}, {"anisotropy", a.anisotropy_threshold},
                      {"min_curvature", a.min_curvature}, {"curvature_radius", a.curvature_radius},
                      {"curvature_yield_deg", a.curvature_yield_deg},
+                     {"curvature_min_patch", a.curvature_min_patch},
                      {"boundary_alignment", !c.no_boundary}, {"solver", c.solver},
                      {"round_per_step", options.rounding.variables_per_step},
                      {"multiple_rounding", options.rounding.multiple_rounding_threshold}, {"sigma", c.sigma},

@@ -92,6 +92,39 @@ void constrain_by_edges(const TriMesh& mesh, const Eigen::MatrixX3d& normals, co
     if (out.constrained[f]) (by_boundary[f] ? out.boundary_faces : out.feature_faces)++;
 }
 
+// Frees the curvature-constrained faces (curvature[f]) of every patch, connected across interior
+// edges, whose area is below min_area: a patch smaller than a grid cell twists the crosses where
+// no integer iso-line can follow.
+void drop_small_curvature_patches(const TriMesh& mesh, std::vector<char>& curvature, double min_area,
+                                  AlignmentConstraints& out) {
+  const Eigen::VectorXd area = face_areas(mesh);
+  std::vector<int> patch(mesh.n_faces(), -1);
+  for (auto f0 : mesh.faces()) {
+    if (!curvature[f0.idx()] || patch[f0.idx()] >= 0) continue;
+    std::vector<int> members{f0.idx()}, stack{f0.idx()};
+    patch[f0.idx()] = f0.idx();
+    double total = 0;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      total += area[f];
+      for (auto g : mesh.ff_range(mesh.face_handle(f)))
+        if (curvature[g.idx()] && patch[g.idx()] < 0) {
+          patch[g.idx()] = f0.idx();
+          members.push_back(g.idx());
+          stack.push_back(g.idx());
+        }
+    }
+    if (total >= min_area) continue;
+    for (int f : members) {
+      curvature[f] = 0;
+      out.constrained[f] = 0;
+      --out.curvature_faces;
+      ++out.curvature_small_patch;
+    }
+  }
+}
+
 // Principal curvature directions on the faces no edge constrains, where clearly anisotropic.
 void constrain_by_curvature(const TriMesh& mesh, const Eigen::MatrixX3d& normals, const Eigen::MatrixX3d& reference,
                             const AlignmentOptions& options, double sigma, const Progress& progress,
@@ -114,6 +147,7 @@ void constrain_by_curvature(const TriMesh& mesh, const Eigen::MatrixX3d& normals
                                  out.constrained, out.theta, progress);
   }
   const double tolerance = options.curvature_yield_deg * M_PI / 180;
+  std::vector<char> by_curvature(nf, 0);
   for (int f = 0; f < nf; ++f) {
     if (out.constrained[f]) continue;
     bool near_feature = false;
@@ -129,8 +163,11 @@ void constrain_by_curvature(const TriMesh& mesh, const Eigen::MatrixX3d& normals
     }
     out.constrained[f] = 1;
     out.theta[f] = theta;
+    by_curvature[f] = 1;
     ++out.curvature_faces;
   }
+  if (options.curvature_min_patch > 0)
+    drop_small_curvature_patches(mesh, by_curvature, options.curvature_min_patch * 4 * sigma * sigma, out);
 }
 
 }  // namespace

@@ -78,6 +78,7 @@ void record_alignment(const AlignmentConstraints& align, FieldStats& st) {
   st.feature_faces = align.feature_faces;
   st.curvature_faces = align.curvature_faces;
   st.curvature_yielded = align.curvature_yielded;
+  st.curvature_small_patch = align.curvature_small_patch;
   st.constrained_faces = align.boundary_faces + align.feature_faces + align.curvature_faces;
   for (char c : align.feature_edge) st.feature_edges += c ? 1 : 0;
   st.feature_spurs = align.spurs.spurs;

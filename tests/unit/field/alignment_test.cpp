@@ -155,6 +155,31 @@ TEST(AlignmentConstraints, CurvatureYieldsToFeaturesItFights) {
   EXPECT_THROW(alignment_constraints(mesh, N, D, o, 0.0), InputError);
 }
 
+TEST(AlignmentConstraints, CurvaturePatchesSmallerThanTheMinimumAreFree) {
+  // The open cylinder of radius 1 and height 2 pi 16/40: one anisotropic patch of area
+  // 2 pi x 2.51 = 15.8. With sigma = 0.5 the unit cell is (2 sigma)^2 = 1: a minimum of 10 cells
+  // keeps the patch, 20 frees every face of it.
+  const int nu = 40, nv = 16;
+  const TriMesh mesh = test::make_cylinder(1.0, 2 * M_PI * nv / nu, nu, nv);
+  const Eigen::MatrixX3d N = face_normals(mesh);
+  const Eigen::MatrixX3d D = reference_directions(mesh, N);
+  AlignmentOptions o;
+  o.mode = FieldAlignment::Curvature;
+  o.boundary = false;
+  const AlignmentConstraints all = alignment_constraints(mesh, N, D, o, 0.5);
+  ASSERT_GT(all.curvature_faces, int(mesh.n_faces()) / 2);
+  EXPECT_EQ(all.curvature_small_patch, 0);
+  o.curvature_min_patch = 10;
+  const AlignmentConstraints kept = alignment_constraints(mesh, N, D, o, 0.5);
+  EXPECT_EQ(kept.curvature_faces, all.curvature_faces);
+  EXPECT_EQ(kept.constrained, all.constrained);
+  o.curvature_min_patch = 20;
+  const AlignmentConstraints freed = alignment_constraints(mesh, N, D, o, 0.5);
+  EXPECT_EQ(freed.curvature_faces, 0);
+  EXPECT_EQ(freed.curvature_small_patch, all.curvature_faces);
+  for (char c : freed.constrained) EXPECT_EQ(c, 0);
+}
+
 TEST(AlignmentConstraints, UserEdgesReplaceDetection) {
   const TriMesh grid = test::make_grid(3, 3);
   const Eigen::MatrixX3d N = face_normals(grid);

@@ -50,6 +50,10 @@ struct AlignmentOptions {
   //! feature and boundary constraints alone give; elsewhere curvature yields to the features.
   //! Degrees in [0, 45]; 45 or more keeps every curvature constraint.
   double curvature_yield_deg = 20.0;
+  //! Curvature constraints only on patches the grid can follow: a connected set of curvature-
+  //! constrained faces (across edges) whose area is below this many (2 sigma)^2 (about s^2, one
+  //! grid cell) is left free. 0 = keep every patch.
+  double curvature_min_patch = 0.0;
 };
 
 //! \brief The constraints: per face whether theta is fixed and to what.
@@ -61,6 +65,7 @@ struct AlignmentConstraints {
   int feature_faces = 0;          //!< faces constrained by a feature edge
   int curvature_faces = 0;        //!< faces constrained by the curvature
   int curvature_yielded = 0;      //!< anisotropic faces left free: their direction fights the features'
+  int curvature_small_patch = 0;  //!< anisotropic faces left free: their patch is below curvature_min_patch
   FeatureSpurs spurs;             //!< feature branches dropped before use (feature_edges.h)
 };
 

@@ -92,6 +92,7 @@ struct FieldStats {
   std::vector<ClosePair> close_pairs;
   int cones_below_spacing_unforced = 0;  //!< crowded cones whose pair with their nearest cone is not forced
   int constrained_faces = 0, boundary_faces = 0, feature_faces = 0, curvature_faces = 0;
+  int curvature_small_patch = 0;  //!< anisotropic faces left free: their patch is below the minimum (alignment_constraints.h)
   int curvature_yielded = 0;  //!< anisotropic faces left free where they fight the features (alignment_constraints.h)
   int feature_edges = 0;        //!< feature edges used for alignment
   //! Dangling feature branches dropped at acute wedges, their edges, and the acute wedges left
