@@ -73,6 +73,41 @@ TEST(FieldTool, CubeCornersAreFarApartAndTheResultIsClean) {
   EXPECT_TRUE(st["warnings"].empty()) << st["warnings"].dump();
 }
 
+TEST(FieldTool, CloseConePairsAreJudgedAndTheUnforcedOnesMoved) {
+  const std::string dir = lq::test::temp_dir("field-unforced");
+  lq::TriMesh m = lq::test::make_icosphere(4);
+  lq::test::displace_randomly(m, 0.03, 1);
+  lq::test::write_obj(lq::test::mesh_soup(m), dir + "/noisy.obj");
+  // sigma = 0 (stock MIQ) on a noisy sphere, s = 0.3 of the diagonal: the noise holds two of its eight
+  // cones closer than s, and their neighbourhood has less curvature than their index.
+  auto r = normals_and_field(dir + "/noisy.obj", dir + "/off", "--relative-edge-length 0.3 --sigma 0", "");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json off = lq::test::read_json(dir + "/off.field.json");
+  const nlohmann::json& st = off["stats"];
+  EXPECT_EQ(off["parameters"]["field"]["move_unforced_cones"], false);
+  ASSERT_TRUE(st["close_cone_pairs"].is_array());
+  int forced = 0;
+  for (const auto& p : st["close_cone_pairs"]) {
+    EXPECT_LT(p["distance"].get<double>(), 1.0) << p.dump();
+    ASSERT_EQ(p["vertices"].size(), 2u);
+    EXPECT_GE(p["cluster_cones"].get<int>(), 2);
+    forced += p["forced"].get<bool>() ? 1 : 0;
+  }
+  EXPECT_EQ(st["close_cone_pairs_forced"], forced);
+  EXPECT_LE(st["cones_below_spacing_unforced"].get<int>(), st["cones_below_spacing"].get<int>());
+  ASSERT_GT(st["cones_below_spacing_unforced"].get<int>(), 0) << "the noise must leave unforced pairs";
+  EXPECT_EQ(st["cones_moved_unforced"], 0);
+
+  r = run_command(tool_path("lq-field") + " -q " + dir + "/off.normals.ply -o " + dir + "/on.field.ply --move-unforced-cones");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json on = lq::test::read_json(dir + "/on.field.json");
+  EXPECT_EQ(on["parameters"]["field"]["move_unforced_cones"], true);
+  EXPECT_GT(on["stats"]["cones_moved_unforced"].get<int>(), 0);
+  EXPECT_LT(on["stats"]["cones_below_spacing_unforced"].get<int>(), st["cones_below_spacing_unforced"].get<int>());
+  EXPECT_EQ(on["stats"]["index_sum"], st["index_sum"]);
+  EXPECT_EQ(on["stats"]["singularity_count"], st["singularity_count"]) << "moves keep every cone";
+}
+
 TEST(FieldTool, CrowdedConesWarnEvenWithQuietAndTheSummarySaysDegraded) {
   const std::string dir = lq::test::temp_dir("field-crowded");
   lq::TriMesh m = lq::test::make_icosphere(4);
