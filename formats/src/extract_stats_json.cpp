@@ -26,6 +26,7 @@ nlohmann::json extract_stats_json(const ExtractStats& s) {
           {"merged_grid_points", s.merged_grid_points},
           {"exact_copy_joins", s.exact_copy_joins},
           {"shared_arrival_joins", s.shared_arrival_joins},
+          {"flat_face_joins", s.flat_face_joins},
           {"folded_copies", s.folded_copies},
           {"rejected_far_joins", s.rejected_far_joins},
           {"rejected_cone_joins", s.rejected_cone_joins},

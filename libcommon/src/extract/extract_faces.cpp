@@ -25,6 +25,53 @@ void Extractor::unite_collapsed_edges(CopyMerger& merger) {
     }
 }
 
+int Extractor::grid_point_on_element(int f, int element, P2 q, int& r_host_to_f) const {
+  const FaceRec& fr = faces_[f];
+  if (element < 3) {
+    if (fr.uv[element] != q) return -1;
+    r_host_to_f = chart_rotation(fr.v[element], f);
+    return vertex_gp_[fr.v[element]];
+  }
+  const int k = element - 3;
+  const P2 a = fr.uv[k], b = fr.uv[(k + 1) % 3];
+  if (a == b || a == q || b == q || orient(a, b, q) != 0) return -1;
+  if (q.x < std::min(a.x, b.x) || q.x > std::max(a.x, b.x) || q.y < std::min(a.y, b.y) || q.y > std::max(a.y, b.y))
+    return -1;
+  // Edge points are keyed in the chart of the canonical side (find_grid_points).
+  const auto h0 = mesh_.halfedge_handle(EdgeHandle(fr.edge[k]), 0);
+  const bool canonical = mesh_.is_boundary(h0) || mesh_.face_handle(h0).idx() == f;
+  const P2 qc = canonical ? q : fr.tr[k](q);
+  auto it = point_index_.find(Key{1, fr.edge[k], qc.x, qc.y});
+  if (it == point_index_.end()) return -1;
+  r_host_to_f = canonical ? 0 : mod4(-fr.tr[k].r);
+  return it->second;
+}
+
+void Extractor::unite_across_flat_faces(CopyMerger& merger) {
+  for (int f = 0; f < int(faces_.size()); ++f) {
+    const FaceRec& fr = faces_[f];
+    if (fr.sgn != 0 || (fr.uv[0] == fr.uv[1] && fr.uv[1] == fr.uv[2])) continue;
+    const I64 lo_x = std::min({fr.uv[0].x, fr.uv[1].x, fr.uv[2].x}), hi_x = std::max({fr.uv[0].x, fr.uv[1].x, fr.uv[2].x});
+    const I64 lo_y = std::min({fr.uv[0].y, fr.uv[1].y, fr.uv[2].y}), hi_y = std::max({fr.uv[0].y, fr.uv[1].y, fr.uv[2].y});
+    for (I64 j = ceil_div(lo_y); j <= floor_div(hi_y); ++j)
+      for (I64 i = ceil_div(lo_x); i <= floor_div(hi_x); ++i) {
+        const P2 q{i * kOne, j * kOne};
+        int first = -1, r_first = 0;
+        for (int element = 0; element < 6; ++element) {
+          int r = 0;
+          const int gp = grid_point_on_element(f, element, q, r);
+          if (gp < 0) continue;
+          if (first < 0) {
+            first = gp, r_first = r;
+            continue;
+          }
+          // Chart map host(gp) -> f -> host(first).
+          if (merger.join_exact(first, gp, mod4(r - r_first))) ++st_.flat_face_joins;
+        }
+      }
+  }
+}
+
 void Extractor::unite_shared_arrivals(CopyMerger& merger) {
   std::vector<int> first(slots_.size(), -1);  // target slot -> first slot arriving there
   for (int s = 0; s < int(slots_.size()); ++s) {
@@ -146,6 +193,7 @@ void Extractor::merge_copies(CopyMerger& merger) {
   }
   if (!options_.merge_fold_copies) return;
   unite_collapsed_edges(merger);
+  if (options_.unite_across_flat_faces) unite_across_flat_faces(merger);
   unite_shared_arrivals(merger);
   merger.fold_same_label_edges();
   const CopyMergeReport& r = merger.report();

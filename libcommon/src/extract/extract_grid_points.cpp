@@ -148,8 +148,11 @@ void Extractor::add_edge_point(int e, int f, int k, P2 p) {
   g0.pos = (1 - t) * point3(fr.v[k]) + t * point3(fr.v[(k + 1) % 3]);
   g0.slot_begin = int(slots_.size());
   // Sector in f: from towards b to towards a; then in the opposite face from towards a to b.
+  // A ray along the edge belongs to one side; where the other side is missing or flattened to a
+  // segment (it owns no direction), this side keeps it.
   const int g = fr.opp[k];
-  add_sector_slots(id, f, p, edge_code(k), b - p, a - p, true, 0, g < 0, g < 0);
+  const bool alone = g < 0 || (options_.unite_across_flat_faces && faces_[g].sgn == 0);
+  add_sector_slots(id, f, p, edge_code(k), b - p, a - p, true, 0, alone, alone);
   int sum = fr.sgn;
   if (g >= 0) {
     const int kg = fr.opp_k[k];
@@ -157,8 +160,9 @@ void Extractor::add_edge_point(int e, int f, int k, P2 p) {
     const P2 pg = t_fg(p);
     const FaceRec& gr = faces_[g];
     // In g the edge runs b -> a as local edge kg: corner kg is b, kg+1 is a.
+    const bool g_alone = options_.unite_across_flat_faces && fr.sgn == 0;
     add_sector_slots(id, g, pg, edge_code(kg), gr.uv[(kg + 1) % 3] - pg, gr.uv[kg] - pg, true,
-                     mod4(-fr.tr[k].r), false, false);
+                     mod4(-fr.tr[k].r), g_alone, g_alone);
     sum += gr.sgn;
   }
   GridPoint& gpt = gps_[id];

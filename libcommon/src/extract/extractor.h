@@ -200,6 +200,16 @@ class Extractor {
   // each end keeps only the few directions its (degenerate) corners happen to own and the
   // quad loop around the point gets two dangling edges (a non-quad face).
   void unite_collapsed_edges(CopyMerger& merger);
+  // A triangle whose (u,v) image is a segment (its three corners on one line, e.g. a long thin
+  // triangle between two cones that the rounding put on one iso-line) covers no area: every integer
+  // point of the segment is one point of the cancelled map, reached through the triangle from each
+  // of its edges. So the grid points of its edges and corners at one (u,v) are copies, however far
+  // apart in 3-D the flattening put them. Without this the grid points on the long edge keep only
+  // the directions of the face on its other side and the face cycles there stay open (a hole).
+  void unite_across_flat_faces(CopyMerger& merger);
+  // The grid point of face f's corner or edge element at integer point q of f's chart (-1 if
+  // none), and the rotation of the chart map host(grid point) -> f.
+  int grid_point_on_element(int f, int element, P2 q, int& r_host_to_f) const;
   // Two traces that end in the same slot of a grid point reached one ray of it from two grid
   // points at the same (u,v): the map squashed the surface between them (zero-area triangles
   // around two cones that the rounding put on one integer point, or a fold whose corners at the

@@ -24,7 +24,9 @@
 //!    away (round cap, or more than max_fold_share of the grid points) they are undone and
 //!    stats.fold_merging_fell_back says so. Two grid points whose traces end in the same slot of a
 //!    third one are copies as well (the map squashed the surface between them, e.g. around two
-//!    cones on one integer point), joined when at most max_copy_distance apart. Then keep one
+//!    cones on one integer point), joined when at most max_copy_distance apart; so are the grid
+//!    points at one (u,v) on the edges and corners of a triangle flattened onto a segment (exactly,
+//!    as the triangle covers no area). Then keep one
 //!    outgoing edge per neighbour ordered by angle around the surface normal (around the centre of
 //!    the neighbours; two neighbouring edges of a grid point to one set of copies are one edge; where
 //!    that order pinches the face cycles through a set of copies, another cyclic order in which
@@ -58,6 +60,10 @@ struct ExtractOptions {
   //! Unify the copies of a grid point that a fold-over produces (step 4). Off: every copy stays a
   //! vertex of its own (useful to see the raw traces).
   bool merge_fold_copies = true;
+  //! Join the grid points on the edges and corners of a triangle that the map flattens onto a
+  //! segment, at each integer point of the segment (step 4): they are one point of the cancelled
+  //! map. Off only to show in tests what the join prevents.
+  bool unite_across_flat_faces = true;
   //! Largest number of triangles one trace may cross before it is given up
   //! (0: 1000 + 20 sqrt(#F)); a trace given up counts as a dead end.
   int max_trace_steps = 0;
@@ -122,6 +128,8 @@ struct ExtractStats {
   double grid_unit = 0.0;            //!< model length of one grid unit used (given or estimated)
   bool grid_unit_estimated = false;  //!< grid_unit came from the map, not from options
   int exact_copy_joins = 0;          //!< copies joined by zero-length traces or collapsed edges
+  //! copies joined because they lie at one (u,v) on the edges of a triangle flattened to a segment
+  int flat_face_joins = 0;
   //! copies joined because traces from both ended in the same slot of one grid point
   int shared_arrival_joins = 0;
   int rejected_far_joins = 0;        //!< Stallings joins refused: copies farther than max_copy_distance
