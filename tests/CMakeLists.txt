@@ -39,6 +39,11 @@ foreach(dir ${module_dirs})
   endif()
 endforeach()
 
+# The extraction's unit tests also test its internal steps (copy merging) directly.
+if(TARGET test_extract)
+  target_include_directories(test_extract PRIVATE ${CMAKE_SOURCE_DIR}/libcommon/src/extract)
+endif()
+
 # End-to-end tests run the real executables: tests/e2e/*_test.cpp -> test_e2e.
 file(GLOB e2e_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp)
 if(e2e_srcs)

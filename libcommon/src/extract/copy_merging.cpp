@@ -39,12 +39,19 @@ bool CopyMerger::any_member(int root, bool (*pred)(const GridPoint&)) const {
   return false;
 }
 
+double CopyMerger::farthest_apart(int a, int b) const {
+  double d = 0.0;
+  for (int p : members_[a])
+    for (int q : members_[b]) d = std::max(d, (gps_[p].pos - gps_[q].pos).norm());
+  return d;
+}
+
 bool CopyMerger::unite(int p, int q, int r_qp, int depth, bool guarded) {
   int rp, rq;
   int a = find(p, rp), b = find(q, rq);
   if (a == b) return false;
   if (guarded) {
-    const double d = (gps_[p].pos - gps_[q].pos).norm();
+    const double d = farthest_apart(a, b);
     if (d > limits_.max_distance) {
       ++report_.rejected_far;
       return false;

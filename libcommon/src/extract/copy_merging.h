@@ -14,8 +14,9 @@
 // A third kind, close joins (join_copies), unites two grid points whose traces end in one slot of
 // a third point; it is guarded by max_distance only.
 // Exact joins are copies by construction (a path on the surface maps to one (u,v) point), however
-// far apart the fold put them. Fold joins are guarded: the two ends may be no farther apart than
-// max_distance in 3-D (a true copy lies within the fold, inside one grid cell); a member must lie on a flipped sheet or on the fold line, the source set
+// far apart the fold put them. Fold joins are guarded: no member of the one set may be farther
+// than max_distance in 3-D from a member of the other (a true copy lies within the fold, inside
+// one grid cell; judging the two ends only would let joins chain copies across the surface); a member must lie on a flipped sheet or on the fold line, the source set
 // must hold no cone (around a cone the labels say nothing about which ends coincide), and the source set at most max_fold_depth fold joins away from an exact join (so no chain
 // can run across the mesh).
 
@@ -73,6 +74,10 @@ class CopyMerger {
  private:
   bool unite(int p, int q, int r_qp, int depth, bool guarded);
   bool any_member(int root, bool (*pred)(const GridPoint&)) const;
+  // The largest 3-D distance between a member of set a and a member of set b (roots): a guarded
+  // join is judged on it, not on the two grid points that prompted it, so that joins cannot chain
+  // copies farther apart than max_distance into one set.
+  double farthest_apart(int a, int b) const;
 
   const std::vector<GridPoint>& gps_;
   const std::vector<Slot>& slots_;

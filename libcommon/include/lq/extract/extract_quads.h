@@ -70,8 +70,9 @@ struct ExtractOptions {
   //! Model length of one grid unit (the target edge length s, which lq-param records); 0: estimated
   //! from the map as the median over faces of sqrt(3-D area / (u,v) area).
   double grid_unit = 0.0;
-  //! Largest 3-D distance between two grid points that a Stallings join unifies as copies of one
-  //! point, in grid units (lq-extract accepts at most 1; larger values only show in tests what the
+  //! Largest 3-D distance between two grid points that a Stallings or shared-arrival join puts
+  //! into one set of copies of one point (every member of one set against every member of the
+  //! other, so joins cannot chain farther), in grid units (lq-extract accepts at most 1; larger values only show in tests what the
   //! guard prevents). A copy that a small fold (paper §6) produces lies inside the fold, within one
   //! grid cell of its twin; distinct grid points are a cell apart or more.
   double max_copy_distance = 1.0;
@@ -140,7 +141,7 @@ struct ExtractStats {
   bool fold_merging_capped = false;  //!< still joining after max_fold_rounds (undone)
   bool fold_merging_too_many = false;  //!< Stallings joins above max_fold_share (undone)
   bool fold_merging_fell_back = false; //!< the Stallings joins were undone (capped or too many)
-  double max_copy_distance_found = 0.0;  //!< largest 3-D distance across a Stallings join, model units
+  double max_copy_distance_found = 0.0;  //!< largest 3-D distance between members of two sets a guarded join united, model units
   int spikes_removed = 0;            //!< dangling edges taken out of face cycles (step 6)
   int spiked_hexagons_split = 0;     //!< hexagons left by a spike split into two quads (step 6)
   int cancelled_face_pairs = 0;      //!< face pairs over the same vertices in opposite senses (step 6)
