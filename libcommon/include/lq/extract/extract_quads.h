@@ -24,7 +24,9 @@
 //!    away (round cap, or more than max_fold_share of the grid points) they are undone and
 //!    stats.fold_merging_fell_back says so. Two grid points whose traces end in the same slot of a
 //!    third one are copies as well (the map squashed the surface between them, e.g. around two
-//!    cones on one integer point), joined when at most max_copy_distance apart. Then keep one
+//!    cones on one integer point), joined when at most max_copy_distance apart; so are the grid
+//!    points at one (u,v) on the edges and corners of a triangle flattened onto a segment (exactly,
+//!    as the triangle covers no area). Then keep one
 //!    outgoing edge per neighbour ordered by angle around the surface normal (around the centre of
 //!    the neighbours; two neighbouring edges of a grid point to one set of copies are one edge; where
 //!    that order pinches the face cycles through a set of copies, another cyclic order in which
@@ -58,14 +60,19 @@ struct ExtractOptions {
   //! Unify the copies of a grid point that a fold-over produces (step 4). Off: every copy stays a
   //! vertex of its own (useful to see the raw traces).
   bool merge_fold_copies = true;
+  //! Join the grid points on the edges and corners of a triangle that the map flattens onto a
+  //! segment, at each integer point of the segment (step 4): they are one point of the cancelled
+  //! map. Off only to show in tests what the join prevents.
+  bool unite_across_flat_faces = true;
   //! Largest number of triangles one trace may cross before it is given up
   //! (0: 1000 + 20 sqrt(#F)); a trace given up counts as a dead end.
   int max_trace_steps = 0;
   //! Model length of one grid unit (the target edge length s, which lq-param records); 0: estimated
   //! from the map as the median over faces of sqrt(3-D area / (u,v) area).
   double grid_unit = 0.0;
-  //! Largest 3-D distance between two grid points that a Stallings join unifies as copies of one
-  //! point, in grid units (lq-extract accepts at most 1; larger values only show in tests what the
+  //! Largest 3-D distance between two grid points that a Stallings or shared-arrival join puts
+  //! into one set of copies of one point (every member of one set against every member of the
+  //! other, so joins cannot chain farther), in grid units (lq-extract accepts at most 1; larger values only show in tests what the
   //! guard prevents). A copy that a small fold (paper §6) produces lies inside the fold, within one
   //! grid cell of its twin; distinct grid points are a cell apart or more.
   double max_copy_distance = 1.0;
@@ -122,6 +129,8 @@ struct ExtractStats {
   double grid_unit = 0.0;            //!< model length of one grid unit used (given or estimated)
   bool grid_unit_estimated = false;  //!< grid_unit came from the map, not from options
   int exact_copy_joins = 0;          //!< copies joined by zero-length traces or collapsed edges
+  //! copies joined because they lie at one (u,v) on the edges of a triangle flattened to a segment
+  int flat_face_joins = 0;
   //! copies joined because traces from both ended in the same slot of one grid point
   int shared_arrival_joins = 0;
   int rejected_far_joins = 0;        //!< Stallings joins refused: copies farther than max_copy_distance
@@ -132,7 +141,7 @@ struct ExtractStats {
   bool fold_merging_capped = false;  //!< still joining after max_fold_rounds (undone)
   bool fold_merging_too_many = false;  //!< Stallings joins above max_fold_share (undone)
   bool fold_merging_fell_back = false; //!< the Stallings joins were undone (capped or too many)
-  double max_copy_distance_found = 0.0;  //!< largest 3-D distance across a Stallings join, model units
+  double max_copy_distance_found = 0.0;  //!< largest 3-D distance between members of two sets a guarded join united, model units
   int spikes_removed = 0;            //!< dangling edges taken out of face cycles (step 6)
   int spiked_hexagons_split = 0;     //!< hexagons left by a spike split into two quads (step 6)
   int cancelled_face_pairs = 0;      //!< face pairs over the same vertices in opposite senses (step 6)
