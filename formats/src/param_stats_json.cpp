@@ -29,7 +29,9 @@ nlohmann::json param_stats_json(const ParamStats& st) {
           {"repair_flipped_other_after", st.repair.unintended_after},
           {"repair_rounds", st.repair.rounds}, {"repair_outer_iterations", st.repair.outer_iterations},
           {"repair_newton_iterations", st.repair.newton_iterations},
-          {"repair_region_vertices", st.repair.region_vertices}, {"repair_epsilon", st.repair.epsilon},
+          {"repair_region_vertices", st.repair.region_vertices},
+          {"repair_parts", st.repair.parts}, {"repair_parts_accepted", st.repair.parts_accepted},
+          {"repair_parts_branch_rejected", st.repair.parts_branch_rejected}, {"repair_epsilon", st.repair.epsilon},
           {"repair_max_constraint_residual", st.repair.max_constraint_residual},
           {"repair_seconds", st.repair.seconds}};
 }

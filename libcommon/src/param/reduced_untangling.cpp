@@ -15,6 +15,7 @@ FaceFrames face_frames(const TriMesh& mesh, const ProjectedCross& cross, const E
   FaceFrames fr;
   fr.G.assign(size_t(nf), Eigen::Matrix<double, 4, 6>::Zero());
   fr.weight.setZero(nf);
+  fr.reflected.assign(size_t(nf), 0);
   // J is linear in the corner (u,v): the Jacobian of a unit coordinate is a column of G.
   for (int col = 0; col < 6; ++col) {
     Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(nf, 6);
@@ -28,6 +29,7 @@ FaceFrames face_frames(const TriMesh& mesh, const ProjectedCross& cross, const E
     // A reversed cross the map did not flip: reflect the frame (w̄_1 -> -w̄_1) so that the face is
     // asked to keep its orientation.
     if (cross.reversed[f] && !flip[f]) {
+      fr.reflected[size_t(f)] = 1;
       fr.G[f].row(1) *= -1;
       fr.G[f].row(3) *= -1;
     }
@@ -106,6 +108,7 @@ ReducedUntangling::ReducedUntangling(const CutMesh& cut, const FaceFrames& frame
     local_.push_back(loc);
     G_.push_back(frames.G[f]);
     w_.push_back(frames.weight[Eigen::Index(f)]);
+    keeps_frame_.push_back(frames.reflected.empty() || !frames.reflected[f]);
   }
   std::vector<Eigen::Triplet<double>> t;
   ql_.resize(Eigen::Index(rows.size()));
@@ -161,12 +164,106 @@ Eigen::Matrix<double, 6, 1> ReducedUntangling::corner_values(const Eigen::Vector
   return u;
 }
 
-double ReducedUntangling::energy(const Eigen::VectorXd& y, double epsilon, double lambda) const {
+namespace {
+
+const Eigen::Vector4d kIdentity(1, 0, 0, 1);
+
+}  // namespace
+
+double ReducedUntangling::energy(const Eigen::VectorXd& y, double epsilon, double lambda, double rotation) const {
   const Eigen::VectorXd xl = Pl_ * y + ql_;
   double E = 0;
-  for (size_t k = 0; k < face_.size(); ++k)
-    E += w_[k] * untangling_energy(G_[k] * corner_values(xl, k), lambda, epsilon);
+  for (size_t k = 0; k < face_.size(); ++k) {
+    const Eigen::Vector4d j = G_[k] * corner_values(xl, k);
+    const double r = keeps_frame_[k] ? rotation : 0.0;
+    E += w_[k] * (untangling_energy(j, lambda, epsilon) + r * (j - kIdentity).squaredNorm());
+  }
   return E;
+}
+
+Eigen::VectorXd ReducedUntangling::signed_areas(const Eigen::VectorXd& y) const {
+  const Eigen::VectorXd xl = Pl_ * y + ql_;
+  Eigen::VectorXd area(Eigen::Index(face_.size()));
+  for (size_t k = 0; k < face_.size(); ++k) {
+    const Eigen::Matrix<double, 6, 1> u = corner_values(xl, k);
+    area[Eigen::Index(k)] = (u[2] - u[0]) * (u[5] - u[1]) - (u[4] - u[0]) * (u[3] - u[1]);
+  }
+  return area;
+}
+
+std::vector<ReducedUntangling> ReducedUntangling::split() const {
+  // Union-find over the reduced variables: the variables of one face belong together.
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> Pr = Pl_;
+  std::vector<int> parent(size_t(y0_.size()));
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
+  const auto root = [&](int i) {
+    while (parent[size_t(i)] != i) {
+      parent[size_t(i)] = parent[size_t(parent[size_t(i)])];
+      i = parent[size_t(i)];
+    }
+    return i;
+  };
+  std::vector<int> face_root(face_.size(), -1);
+  for (size_t k = 0; k < face_.size(); ++k)
+    for (int a = 0; a < 6; ++a)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Pr, local_[k][a]); it; ++it) {
+        const int r = root(int(it.col()));
+        if (face_root[k] < 0) {
+          face_root[k] = r;
+        } else if (r != root(face_root[k])) {
+          parent[size_t(r)] = root(face_root[k]);
+        }
+      }
+  std::vector<int> part_of(parent.size(), -1);
+  std::vector<ReducedUntangling> parts;
+  std::vector<std::vector<size_t>> faces_of;
+  for (size_t k = 0; k < face_.size(); ++k) {
+    const int r = root(face_root[k]);
+    if (part_of[size_t(r)] < 0) {
+      part_of[size_t(r)] = int(parts.size());
+      parts.emplace_back(ReducedUntangling());
+      faces_of.emplace_back();
+    }
+    faces_of[size_t(part_of[size_t(r)])].push_back(k);
+  }
+  for (size_t p = 0; p < parts.size(); ++p) {
+    ReducedUntangling& part = parts[p];
+    std::vector<int> row_of(size_t(Pl_.rows()), -1), col_of(size_t(y0_.size()), -1), rows;
+    for (size_t k : faces_of[p]) {
+      std::array<int, 6> loc;
+      for (int a = 0; a < 6; ++a) {
+        const int i = local_[k][a];
+        if (row_of[size_t(i)] < 0) {
+          row_of[size_t(i)] = int(rows.size());
+          rows.push_back(i);
+        }
+        loc[size_t(a)] = row_of[size_t(i)];
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Pr, i); it; ++it)
+          if (col_of[size_t(it.col())] < 0) {
+            col_of[size_t(it.col())] = int(part.variables_.size());
+            part.variables_.push_back(int(it.col()));
+          }
+      }
+      part.face_.push_back(face_[k]);
+      part.local_.push_back(loc);
+      part.G_.push_back(G_[k]);
+      part.w_.push_back(w_[k]);
+      part.keeps_frame_.push_back(keeps_frame_[k]);
+    }
+    std::vector<Eigen::Triplet<double>> t;
+    part.ql_.resize(Eigen::Index(rows.size()));
+    for (size_t r = 0; r < rows.size(); ++r) {
+      part.ql_[Eigen::Index(r)] = ql_[rows[r]];
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Pr, rows[r]); it; ++it)
+        t.emplace_back(int(r), col_of[size_t(it.col())], it.value());
+    }
+    part.Pl_.resize(Eigen::Index(rows.size()), Eigen::Index(part.variables_.size()));
+    part.Pl_.setFromTriplets(t.begin(), t.end());
+    part.y0_.resize(Eigen::Index(part.variables_.size()));
+    for (size_t c = 0; c < part.variables_.size(); ++c) part.y0_[Eigen::Index(c)] = y0_[part.variables_[c]];
+    part.build_hessian_scatter();
+  }
+  return parts;
 }
 
 double ReducedUntangling::min_det(const Eigen::VectorXd& y) const {
@@ -179,7 +276,7 @@ double ReducedUntangling::min_det(const Eigen::VectorXd& y) const {
   return m;
 }
 
-double ReducedUntangling::assemble(const Eigen::VectorXd& y, double epsilon, double lambda,
+double ReducedUntangling::assemble(const Eigen::VectorXd& y, double epsilon, double lambda, double rotation,
                                    Eigen::VectorXd& gradient, Eigen::SparseMatrix<double>& hessian) const {
   const Eigen::VectorXd xl = Pl_ * y + ql_;
   Eigen::VectorXd gl = Eigen::VectorXd::Zero(xl.size());
@@ -189,7 +286,13 @@ double ReducedUntangling::assemble(const Eigen::VectorXd& y, double epsilon, dou
   for (size_t k = 0; k < face_.size(); ++k) {
     Eigen::Vector4d gj;
     Eigen::Matrix4d Hj;
-    E += w_[k] * untangling_energy(G_[k] * corner_values(xl, k), lambda, epsilon, gj, Hj);
+    const Eigen::Vector4d j = G_[k] * corner_values(xl, k);
+    E += w_[k] * untangling_energy(j, lambda, epsilon, gj, Hj);
+    if (keeps_frame_[k] && rotation > 0) {
+      E += w_[k] * rotation * (j - kIdentity).squaredNorm();
+      gj += 2 * rotation * (j - kIdentity);
+      Hj.diagonal().array() += 2 * rotation;
+    }
     const Eigen::Matrix<double, 6, 1> gu = w_[k] * G_[k].transpose() * gj;
     const Eigen::Matrix<double, 6, 6, Eigen::RowMajor> Hu = w_[k] * G_[k].transpose() * Hj * G_[k];
     for (int a = 0; a < 6; ++a) gl[local_[k][a]] += gu[a];

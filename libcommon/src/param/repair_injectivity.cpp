@@ -4,8 +4,13 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <numeric>
 #include <string>
+#include <cstdio>
+#include <cstdlib>
+static const bool kTrace = std::getenv("LQ_REPAIR_TRACE") != nullptr;
 
+#include "lq/param/map_validity.h"
 #include "lq/param/untangling_energy.h"
 #include "lq/util/errors.h"
 #include "reduced_untangling.h"
@@ -20,12 +25,12 @@ using Clock = std::chrono::steady_clock;
 //! the machine.
 double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
-//! The budget shared by all rounds.
+//! The budget shared by all rounds and parts.
 struct Budget {
   double deadline = 0;  // cpu_seconds()
   bool timed = false;
   int newton_left = 0;
-  double work_left = 0;  // face-steps: faces of the region summed over Newton steps
+  double work_left = 0;  // face-steps: faces of the part summed over Newton steps
   bool exhausted() const {
     return newton_left <= 0 || work_left <= 0 || (timed && cpu_seconds() > deadline);
   }
@@ -42,8 +47,13 @@ std::vector<int> diagonal_positions(const Eigen::SparseMatrix<double>& H) {
   return pos;
 }
 
+//! The energy one untangling minimises: ε changes per outer iteration, λ and ρ do not.
+struct Terms {
+  double epsilon, lambda, rotation;
+};
+
 //! Newton steps on E_ε from y until the decrease stalls; returns the steps taken.
-int newton_descent(const repair::ReducedUntangling& R, double epsilon, const RepairOptions& o,
+int newton_descent(const repair::ReducedUntangling& R, const Terms& t, const RepairOptions& o,
                    SparseCholesky& chol, Eigen::VectorXd& y, Budget& budget) {
   std::vector<int> diagonal;
   Eigen::SparseMatrix<double> Hs;
@@ -53,7 +63,7 @@ int newton_descent(const repair::ReducedUntangling& R, double epsilon, const Rep
     budget.work_left -= double(R.faces());
     Eigen::VectorXd g;
     Eigen::SparseMatrix<double> H;
-    const double E = R.assemble(y, epsilon, o.lambda, g, H);
+    const double E = R.assemble(y, t.epsilon, t.lambda, t.rotation, g, H);
     // The projected Hessians can leave directions without curvature (variables of zero-area faces
     // only, or clamped eigenvalues): a small shift keeps the system definite, raised on failure.
     if (diagonal.empty()) diagonal = diagonal_positions(H);
@@ -76,7 +86,7 @@ int newton_descent(const repair::ReducedUntangling& R, double epsilon, const Rep
     Eigen::VectorXd yn;
     for (int k = 0; k < 40; ++k, alpha *= 0.5) {
       yn = y + alpha * dy;
-      En = R.energy(yn, epsilon, o.lambda);
+      En = R.energy(yn, t.epsilon, t.lambda, t.rotation);
       if (En <= E + 1e-4 * alpha * slope) break;
     }
     if (!(En < E)) break;
@@ -86,31 +96,34 @@ int newton_descent(const repair::ReducedUntangling& R, double epsilon, const Rep
   return steps;
 }
 
-//! Bad faces among all faces, counted on the full map of y.
-int bad_faces(const repair::ReducedUntangling& R, const CutMesh& cut, const std::vector<char>& flip,
-              const std::vector<char>& no_frame, const Eigen::VectorXd& y) {
-  const Eigen::VectorXd area = repair::signed_uv_areas(cut, R.map(y));
-  int n = 0;
-  for (Eigen::Index f = 0; f < area.size(); ++f) n += !no_frame[f] && repair::is_bad(area[f], flip[f]);
+//! Faces of part R out of their target orientation, and its unintended flips, at y.
+repair::OrientationCounts part_counts(const repair::ReducedUntangling& R, const ProjectedCross& cross,
+                                      const std::vector<char>& flip, const Eigen::VectorXd& y) {
+  const Eigen::VectorXd area = R.signed_areas(y);
+  repair::OrientationCounts n;
+  for (size_t k = 0; k < R.faces(); ++k) {
+    const int f = R.face(k);
+    n.bad += repair::is_bad(area[Eigen::Index(k)], flip[size_t(f)]);
+    n.unintended += !cross.reversed[f] && area[Eigen::Index(k)] < -repair::kDegenerateArea;
+  }
   return n;
 }
 
-//! The ε loop of Garanzha et al. 2021 on one region; returns the reduced variables with the fewest
-//! bad faces seen (the latest of equals).
-Eigen::VectorXd untangle(const repair::ReducedUntangling& R, const CutMesh& cut, const std::vector<char>& flip,
-                         const std::vector<char>& no_frame, const RepairOptions& o, Budget& budget,
-                         RepairStats& st) {
+//! The ε loop of Garanzha et al. 2021 on one part; returns its variables with the fewest bad
+//! faces seen (the latest of equals).
+Eigen::VectorXd untangle(const repair::ReducedUntangling& R, const ProjectedCross& cross, const std::vector<char>& flip,
+                         const RepairOptions& o, double rotation, Budget& budget, RepairStats& st) {
   SparseCholesky chol(o.linear_solver);
   Eigen::VectorXd y = R.y0(), best_y = y;
-  int best_bad = bad_faces(R, cut, flip, no_frame, y), since_best = 0;
+  int best_bad = part_counts(R, cross, flip, y).bad, since_best = 0;
   // ε in units of det J (1 at the ideal map): start soft, as the paper does.
-  double epsilon = o.initial_epsilon;
+  Terms t{o.initial_epsilon, o.lambda, rotation};
   for (int outer = 0; outer < o.max_outer_iterations && !budget.exhausted(); ++outer) {
     ++st.outer_iterations;
-    const double E_prev = R.energy(y, epsilon, o.lambda);
-    st.newton_iterations += newton_descent(R, epsilon, o, chol, y, budget);
-    st.epsilon = epsilon;
-    const int bad = bad_faces(R, cut, flip, no_frame, y);
+    const double E_prev = R.energy(y, t.epsilon, t.lambda, t.rotation);
+    st.newton_iterations += newton_descent(R, t, o, chol, y, budget);
+    st.epsilon = t.epsilon;
+    const int bad = part_counts(R, cross, flip, y).bad;
     if (bad <= best_bad) {
       since_best = bad < best_bad ? 0 : since_best + 1;
       best_bad = bad;
@@ -121,12 +134,108 @@ Eigen::VectorXd untangle(const repair::ReducedUntangling& R, const CutMesh& cut,
     // Done, or stuck: faces that no move of the free vertices can orient (two singularities
     // rounded onto one integer point collapse the faces between them) keep D_min <= 0 forever.
     if (bad == 0 || since_best >= o.stall_iterations) break;
-    const double E = R.energy(y, epsilon, o.lambda), D_min = R.min_det(y);
+    const double E = R.energy(y, t.epsilon, t.lambda, t.rotation), D_min = R.min_det(y);
     const double sigma = std::max(1 - E / E_prev, 0.1);
-    const double mu = (1 - sigma) * untangling_chi(D_min, epsilon);
-    epsilon = D_min < mu ? std::min(2 * std::sqrt(mu * (mu - D_min)), o.max_epsilon_ratio * epsilon) : 1e-10;
+    const double mu = (1 - sigma) * untangling_chi(D_min, t.epsilon);
+    t.epsilon = D_min < mu ? std::min(2 * std::sqrt(mu * (mu - D_min)), o.max_epsilon_ratio * t.epsilon) : 1e-10;
   }
   return best_y;
+}
+
+//! One part's try: its result and whether it beats where it started.
+struct PartResult {
+  Eigen::VectorXd y;
+  bool better = false;
+};
+
+PartResult untangle_part(const repair::ReducedUntangling& R, const ProjectedCross& cross, const std::vector<char>& flip,
+                         const RepairOptions& o, double rotation, Budget& budget, RepairStats& st) {
+  const repair::OrientationCounts before = part_counts(R, cross, flip, R.y0());
+  PartResult r{untangle(R, cross, flip, o, rotation, budget, st), false};
+  const repair::OrientationCounts after = part_counts(R, cross, flip, r.y);
+  r.better = after.bad < before.bad && after.unintended <= before.unintended;
+  return r;
+}
+
+//! The whole problem's variables with every kept part's result in place.
+Eigen::VectorXd assemble_parts(const repair::ReducedUntangling& R, const std::vector<repair::ReducedUntangling>& parts,
+                               const std::vector<PartResult>& result) {
+  Eigen::VectorXd y = R.y0();
+  for (size_t p = 0; p < parts.size(); ++p)
+    if (result[p].better)
+      for (size_t c = 0; c < parts[p].variables().size(); ++c) y[parts[p].variables()[c]] = result[p].y[Eigen::Index(c)];
+  return y;
+}
+
+//! 1 for every vertex the winding check (map_validity.h) calls a branch point in the map x.
+std::vector<char> branch_flags(const TriMesh& mesh, const CutMesh& cut, const std::vector<char>& no_frame,
+                               const RepairOptions& o, const Eigen::VectorXd& x) {
+  const VertexWindings w =
+      vertex_windings(mesh, repair::corner_uv(cut, x), o.vertex_quarters, no_frame, o.boundary_aligned);
+  std::vector<char> branch(mesh.n_vertices(), 0);
+  for (int v : w.branch) branch[size_t(v)] = 1;
+  return branch;
+}
+
+//! Parts that made a branch point the map x_start did not have: tried again with the rotation
+//! term, dropped if they still make one. Each pass settles the parts next to the new branch points
+//! of the last (a part's vertex can sit on the pinned rim of another part, so a pass can uncover
+//! more).
+void reject_branch_points(const TriMesh& mesh, const CutMesh& cut, const ProjectedCross& cross,
+                          const std::vector<char>& flip, const std::vector<char>& no_frame, const RepairOptions& o,
+                          const repair::ReducedUntangling& R, const std::vector<repair::ReducedUntangling>& parts,
+                          const Eigen::VectorXd& x_start, Budget& budget, std::vector<PartResult>& result,
+                          RepairStats& st) {
+  const std::vector<char> before = branch_flags(mesh, cut, no_frame, o, x_start);
+  std::vector<char> retried(parts.size(), 0);
+  for (size_t pass = 0; pass <= 2 * parts.size(); ++pass) {
+    const std::vector<char> now = branch_flags(mesh, cut, no_frame, o, R.map(assemble_parts(R, parts, result)));
+    bool changed = false;
+    for (size_t p = 0; p < parts.size(); ++p) {
+      if (!result[p].better) continue;
+      bool makes = false;
+      for (size_t k = 0; k < parts[p].faces() && !makes; ++k)
+        for (auto v : mesh.fv_range(FaceHandle(parts[p].face(k))))
+          makes = makes || (now[size_t(v.idx())] && !before[size_t(v.idx())]);
+      if (!makes) continue;
+      changed = true;
+      if (!retried[p] && o.branch_rotation_weight > 0) {
+        retried[p] = 1;
+        result[p] = untangle_part(parts[p], cross, flip, o, o.branch_rotation_weight, budget, st);
+      } else {
+        result[p].better = false;
+        ++st.parts_branch_rejected;
+      }
+    }
+    if (!changed) break;
+  }
+}
+
+//! One round: untangle every part of the region around the bad faces of x; returns the new map.
+Eigen::VectorXd repair_round(const TriMesh& mesh, const CutMesh& cut, const ProjectedCross& cross,
+                             const std::vector<char>& flip, const std::vector<char>& no_frame,
+                             const repair::ReducedUntangling& R, const RepairOptions& o, const Eigen::VectorXd& x,
+                             Budget& budget, RepairStats& st) {
+  std::vector<repair::ReducedUntangling> parts = R.split();
+  // Small folds first: a large tangle that eats the budget then leaves the others done.
+  std::vector<size_t> order(parts.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return parts[a].faces() < parts[b].faces(); });
+  std::vector<PartResult> result(parts.size());
+  if (kTrace) {
+    std::fprintf(stderr, "round: %zu parts, faces:", parts.size());
+    for (size_t p : order) std::fprintf(stderr, " %zu", parts[p].faces());
+    std::fprintf(stderr, "\n");
+  }
+  for (size_t p : order) {
+    result[p].y = parts[p].y0();
+    if (budget.exhausted() || part_counts(parts[p], cross, flip, parts[p].y0()).bad == 0) continue;
+    ++st.parts;
+    result[p] = untangle_part(parts[p], cross, flip, o, o.rotation_weight, budget, st);
+  }
+  if (!o.vertex_quarters.empty()) reject_branch_points(mesh, cut, cross, flip, no_frame, o, R, parts, x, budget, result, st);
+  for (const PartResult& r : result) st.parts_accepted += r.better;
+  return R.map(assemble_parts(R, parts, result));
 }
 
 double constraint_residual(const Eigen::SparseMatrix<double>& C, const Eigen::VectorXd& d,
@@ -137,7 +246,8 @@ double constraint_residual(const Eigen::SparseMatrix<double>& C, const Eigen::Ve
 }
 
 void validate(const TriMesh& mesh, const CutMesh& cut, const Eigen::VectorXd& S, const Eigen::SparseMatrix<double>& C,
-              const Eigen::VectorXd& d, const std::vector<int>& fixed, const Eigen::VectorXd& x0) {
+              const Eigen::VectorXd& d, const std::vector<int>& fixed, const Eigen::VectorXd& x0,
+              const RepairOptions& o) {
   const Eigen::Index nf = Eigen::Index(mesh.n_faces());
   if (Eigen::Index(cut.corner_copy.size()) != 3 * nf || S.size() != nf)
     throw InputError("injectivity repair: cut mesh or target lengths of another mesh");
@@ -145,6 +255,8 @@ void validate(const TriMesh& mesh, const CutMesh& cut, const Eigen::VectorXd& S,
     throw InputError("injectivity repair: constraint sizes do not match the map");
   for (int i : fixed)
     if (i < 0 || i >= x0.size()) throw InputError("injectivity repair: fixed variable " + std::to_string(i) + " out of range");
+  if (!o.vertex_quarters.empty() && o.vertex_quarters.size() != mesh.n_vertices())
+    throw InputError("injectivity repair: vertex indices of another mesh");
 }
 
 }  // namespace
@@ -154,7 +266,7 @@ Eigen::VectorXd repair_injectivity(const TriMesh& mesh, const CutMesh& cut, cons
                                    const Eigen::VectorXd& d, const std::vector<int>& fixed,
                                    const Eigen::VectorXd& x0, const RepairOptions& options, RepairStats* stats) {
   const auto t0 = Clock::now();
-  validate(mesh, cut, target_length, C, d, fixed, x0);
+  validate(mesh, cut, target_length, C, d, fixed, x0, options);
   RepairStats st;
   const Eigen::VectorXd area0 = repair::signed_uv_areas(cut, x0);
   const std::vector<char> flip = repair::flip_targets(cross, area0);
@@ -166,6 +278,21 @@ Eigen::VectorXd repair_injectivity(const TriMesh& mesh, const CutMesh& cut, cons
   const repair::OrientationCounts before = repair::count_orientation(cross, flip, no_frame, area0);
   st.bad_before = before.bad;
   st.unintended_before = before.unintended;
+  if (kTrace) {
+    int hist[6] = {0, 0, 0, 0, 0, 0}, nb = 0, nrev = 0, hrev[6] = {0, 0, 0, 0, 0, 0};
+    for (auto f : mesh.faces()) {
+      const auto h = mesh.halfedge_handle(f);
+      const auto a = mesh.point(mesh.from_vertex_handle(h)), b = mesh.point(mesh.to_vertex_handle(h)),
+                 c = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
+      const double A = 0.5 * ((b - a).cross(c - a)).norm();
+      const double cs = A > 0 ? cross.projected_area[f.idx()] / A : -1;
+      const int bin = cs < 0.01 ? 0 : cs < 0.05 ? 1 : cs < 0.1 ? 2 : cs < 0.3 ? 3 : cs < 0.7 ? 4 : 5;
+      if (!no_frame[f.idx()] && repair::is_bad(area0[f.idx()], flip[f.idx()])) { ++nb; ++hist[bin]; }
+      if (cross.reversed[f.idx()]) { ++nrev; ++hrev[bin]; }
+    }
+    std::fprintf(stderr, "bad %d |n.nhat| <.01 %d <.05 %d <.1 %d <.3 %d <.7 %d >=.7 %d\n", nb, hist[0], hist[1], hist[2], hist[3], hist[4], hist[5]);
+    std::fprintf(stderr, "reversed %d |n.nhat| <.01 %d <.05 %d <.1 %d <.3 %d <.7 %d >=.7 %d\n", nrev, hrev[0], hrev[1], hrev[2], hrev[3], hrev[4], hrev[5]);
+  }
   repair::OrientationCounts best = before;
   Eigen::VectorXd x = x0;
   if (before.bad > 0) {
@@ -187,11 +314,11 @@ Eigen::VectorXd repair_injectivity(const TriMesh& mesh, const CutMesh& cut, cons
       st.region_vertices = int(std::count(movable.begin(), movable.end(), 1));
       try {
         const repair::ReducedUntangling R(cut, frames, C, d, fixed, movable, x);
-        const Eigen::VectorXd xn = R.map(untangle(R, cut, flip, no_frame, options, budget, st));
+        const Eigen::VectorXd xn = repair_round(mesh, cut, cross, flip, no_frame, R, options, x, budget, st);
         const repair::OrientationCounts now = repair::count_orientation(cross, flip, no_frame, repair::signed_uv_areas(cut, xn));
         // A round that orients no more faces ends the repair: what it could not untangle (cones
         // rounded onto one integer point) a wider region does not either, at a far higher cost.
-        if (!(now.bad < best.bad && now.unintended <= before.unintended)) break;
+        if (!(now.bad < best.bad)) break;
         best = now;
         x = xn;
       } catch (const SolverError&) {

@@ -18,6 +18,14 @@ Eigen::VectorXd signed_uv_areas(const CutMesh& cut, const Eigen::VectorXd& x) {
   return area;
 }
 
+Eigen::MatrixXd corner_uv(const CutMesh& cut, const Eigen::VectorXd& x) {
+  const Eigen::Index nf = Eigen::Index(cut.corner_copy.size() / 3);
+  Eigen::MatrixXd uv(nf, 6);
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) uv.block<1, 2>(f, 2 * k) = x.segment<2>(2 * cut.corner_copy[3 * f + k]).transpose();
+  return uv;
+}
+
 std::vector<char> flip_targets(const ProjectedCross& cross, const Eigen::VectorXd& area) {
   std::vector<char> flip(size_t(area.size()), 0);
   for (Eigen::Index f = 0; f < area.size(); ++f) flip[f] = cross.reversed[f] && area[f] < -kDegenerateArea;

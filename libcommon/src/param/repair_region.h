@@ -20,6 +20,9 @@ constexpr double kDegenerateArea = 1e-10;
 //! \brief Twice the signed (u,v) area of every face of the map x over the cut mesh.
 Eigen::VectorXd signed_uv_areas(const CutMesh& cut, const Eigen::VectorXd& x);
 
+//! \brief The map x per corner: #F by 6, (u,v) of corner k of face f at columns 2k, 2k+1.
+Eigen::MatrixXd corner_uv(const CutMesh& cut, const Eigen::VectorXd& x);
+
 //! \brief 1 where the face must be flipped: a reversed projected cross that the map flipped.
 std::vector<char> flip_targets(const ProjectedCross& cross, const Eigen::VectorXd& area);
 

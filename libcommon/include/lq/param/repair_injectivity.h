@@ -27,9 +27,18 @@
 //! edges, in units of S) of a bad face move; the rest of the map, the optimum of E_orient, stays as
 //! it was. The integer variables and every vertex outside the region are pinned by extra rows
 //! ahead of C before the elimination. If bad faces remain, the region radius doubles, up to
-//! `max_rounds` rounds; a round that orients no more faces than the last ends the repair. The map
-//! that comes back is never worse: unless the number of bad faces drops and the unintended flips
-//! do not grow, x0 is returned unchanged.
+//! `max_rounds` rounds; a round that orients no more faces than the last ends the repair.
+//!
+//! Parts: the region falls apart into groups of faces that share no free variable (one per fold,
+//! as a rule). Each part is untangled on its own, with its own ε schedule, line search and stall
+//! test, and kept only if it has fewer bad faces and no more unintended flips than before, so one
+//! fold that no move can undo (two cones rounded onto one point) neither holds back the line
+//! search of the others nor takes their repair down with it. With the vertex indices given, a
+//! part whose result makes a new branch point (a fold turned into a ring that winds twice round a
+//! vertex, next to a cone whose ring winds too little: no face flipped, yet not locally injective)
+//! is untangled again with E_orient's rotation term ‖J − Id‖² added, and rejected if it still
+//! makes one. The map that comes back is never worse: unless the number of bad faces drops, x0 is
+//! returned unchanged.
 
 #include <vector>
 
@@ -75,6 +84,17 @@ struct RepairOptions {
   double max_seconds = 0;
   //! Sparse factorization backend of the Newton systems.
   SparseCholesky::Backend linear_solver = SparseCholesky::Backend::Cholmod;
+  //! Weight ρ of E_orient's term ‖J − Id‖² next to the untangling energy (reduced_untangling.h)
+  //! on the first try of every part; 0: the untangling energy alone.
+  double rotation_weight = 0;
+  //! ρ of the second try of a part whose first result made a new branch point; <= 0: no second try.
+  double branch_rotation_weight = 1;
+  //! #V, the cross-field index of every vertex in quarter turns (map_validity.h's vertex_quarters):
+  //! with it, a part's result that makes a new branch point (map_validity.h) is tried again with
+  //! the rotation term, and rejected if it still does. Empty: branch points are not checked.
+  std::vector<int> vertex_quarters;
+  //! Boundary edges lie on iso-lines, so boundary vertices have a winding to check (map_validity.h).
+  bool boundary_aligned = true;
 };
 
 //! \brief What the repair did.
@@ -87,6 +107,9 @@ struct RepairStats {
   int outer_iterations = 0;    //!< ε updates, all rounds
   int newton_iterations = 0;   //!< Newton steps, all rounds
   int region_vertices = 0;     //!< movable vertices in the last round
+  int parts = 0;               //!< independent parts untangled, all rounds
+  int parts_accepted = 0;      //!< ... whose result was kept
+  int parts_branch_rejected = 0;  //!< ... rejected because they made a new branch point
   double epsilon = 0;          //!< ε of the last outer iteration (0 if none ran)
   double max_constraint_residual = 0;  //!< max |C x − d| and max |x_i − x0_i| over the fixed variables
   bool accepted = false;       //!< false: x0 was returned (nothing to repair, or no improvement)
