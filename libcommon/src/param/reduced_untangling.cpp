@@ -191,7 +191,7 @@ Eigen::VectorXd ReducedUntangling::signed_areas(const Eigen::VectorXd& y) const 
   return area;
 }
 
-std::vector<ReducedUntangling> ReducedUntangling::split() const {
+std::vector<ReducedUntangling> ReducedUntangling::split(bool separate) const {
   // Union-find over the reduced variables: the variables of one face belong together.
   const Eigen::SparseMatrix<double, Eigen::RowMajor> Pr = Pl_;
   std::vector<int> parent(size_t(y0_.size()));
@@ -207,7 +207,7 @@ std::vector<ReducedUntangling> ReducedUntangling::split() const {
   for (size_t k = 0; k < face_.size(); ++k)
     for (int a = 0; a < 6; ++a)
       for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Pr, local_[k][a]); it; ++it) {
-        const int r = root(int(it.col()));
+        const int r = root(separate ? int(it.col()) : 0);
         if (face_root[k] < 0) {
           face_root[k] = r;
         } else if (r != root(face_root[k])) {

@@ -49,8 +49,9 @@ class ReducedUntangling {
 
   //! \brief The independent parts: the moving faces grouped so that no two groups share a reduced
   //! variable, each a problem of its own over its variables (E is their sum, and the Hessian is
-  //! block diagonal over them). A part's y is `y_whole(part.variables())`.
-  std::vector<ReducedUntangling> split() const;
+  //! block diagonal over them). A part's y is `y_whole(part.variables())`. With `separate` false,
+  //! one part: the whole problem in the same form.
+  std::vector<ReducedUntangling> split(bool separate = true) const;
   //! The variables of a part from split() among the whole problem's.
   const std::vector<int>& variables() const { return variables_; }
   //! Mesh face of moving face k.

@@ -6,9 +6,6 @@
 #include <cmath>
 #include <numeric>
 #include <string>
-#include <cstdio>
-#include <cstdlib>
-static const bool kTrace = std::getenv("LQ_REPAIR_TRACE") != nullptr;
 
 #include "lq/param/map_validity.h"
 #include "lq/param/untangling_energy.h"
@@ -29,7 +26,10 @@ double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 struct Budget {
   double deadline = 0;  // cpu_seconds()
   bool timed = false;
-  int newton_left = 0;
+  //! Newton steps left, a step on a part counted as the part's share of the region's faces (so
+  //! that splitting the region into parts does not change what the cap allows).
+  double newton_left = 0;
+  double region_faces = 1;
   double work_left = 0;  // face-steps: faces of the part summed over Newton steps
   bool exhausted() const {
     return newton_left <= 0 || work_left <= 0 || (timed && cpu_seconds() > deadline);
@@ -59,7 +59,7 @@ int newton_descent(const repair::ReducedUntangling& R, const Terms& t, const Rep
   Eigen::SparseMatrix<double> Hs;
   int steps = 0;
   for (; steps < o.max_newton_iterations && !budget.exhausted(); ++steps) {
-    --budget.newton_left;
+    budget.newton_left -= double(R.faces()) / budget.region_faces;
     budget.work_left -= double(R.faces());
     Eigen::VectorXd g;
     Eigen::SparseMatrix<double> H;
@@ -216,17 +216,13 @@ Eigen::VectorXd repair_round(const TriMesh& mesh, const CutMesh& cut, const Proj
                              const std::vector<char>& flip, const std::vector<char>& no_frame,
                              const repair::ReducedUntangling& R, const RepairOptions& o, const Eigen::VectorXd& x,
                              Budget& budget, RepairStats& st) {
-  std::vector<repair::ReducedUntangling> parts = R.split();
+  std::vector<repair::ReducedUntangling> parts = R.split(o.separate_parts);
+  budget.region_faces = double(std::max<size_t>(R.faces(), 1));
   // Small folds first: a large tangle that eats the budget then leaves the others done.
   std::vector<size_t> order(parts.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return parts[a].faces() < parts[b].faces(); });
   std::vector<PartResult> result(parts.size());
-  if (kTrace) {
-    std::fprintf(stderr, "round: %zu parts, faces:", parts.size());
-    for (size_t p : order) std::fprintf(stderr, " %zu", parts[p].faces());
-    std::fprintf(stderr, "\n");
-  }
   for (size_t p : order) {
     result[p].y = parts[p].y0();
     if (budget.exhausted() || part_counts(parts[p], cross, flip, parts[p].y0()).bad == 0) continue;
@@ -278,27 +274,12 @@ Eigen::VectorXd repair_injectivity(const TriMesh& mesh, const CutMesh& cut, cons
   const repair::OrientationCounts before = repair::count_orientation(cross, flip, no_frame, area0);
   st.bad_before = before.bad;
   st.unintended_before = before.unintended;
-  if (kTrace) {
-    int hist[6] = {0, 0, 0, 0, 0, 0}, nb = 0, nrev = 0, hrev[6] = {0, 0, 0, 0, 0, 0};
-    for (auto f : mesh.faces()) {
-      const auto h = mesh.halfedge_handle(f);
-      const auto a = mesh.point(mesh.from_vertex_handle(h)), b = mesh.point(mesh.to_vertex_handle(h)),
-                 c = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-      const double A = 0.5 * ((b - a).cross(c - a)).norm();
-      const double cs = A > 0 ? cross.projected_area[f.idx()] / A : -1;
-      const int bin = cs < 0.01 ? 0 : cs < 0.05 ? 1 : cs < 0.1 ? 2 : cs < 0.3 ? 3 : cs < 0.7 ? 4 : 5;
-      if (!no_frame[f.idx()] && repair::is_bad(area0[f.idx()], flip[f.idx()])) { ++nb; ++hist[bin]; }
-      if (cross.reversed[f.idx()]) { ++nrev; ++hrev[bin]; }
-    }
-    std::fprintf(stderr, "bad %d |n.nhat| <.01 %d <.05 %d <.1 %d <.3 %d <.7 %d >=.7 %d\n", nb, hist[0], hist[1], hist[2], hist[3], hist[4], hist[5]);
-    std::fprintf(stderr, "reversed %d |n.nhat| <.01 %d <.05 %d <.1 %d <.3 %d <.7 %d >=.7 %d\n", nrev, hrev[0], hrev[1], hrev[2], hrev[3], hrev[4], hrev[5]);
-  }
   repair::OrientationCounts best = before;
   Eigen::VectorXd x = x0;
   if (before.bad > 0) {
     Budget budget;
-    budget.newton_left = options.max_total_newton_iterations;
-    budget.work_left = options.max_work * double(mesh.n_faces());
+    budget.newton_left = double(options.max_total_newton_iterations);
+      budget.work_left = options.max_work * double(mesh.n_faces());
     budget.timed = options.max_seconds > 0;
     budget.deadline = cpu_seconds() + options.max_seconds;
     double radius = options.region_radius;

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "lq/param/cut_graph.h"
+#include "lq/param/map_validity.h"
 #include "lq/param/orientation_energy.h"
 #include "lq/param/seamless_constraints.h"
 #include "lq/param/untangling_energy.h"
@@ -184,6 +185,11 @@ TEST(RepairInjectivity, PlantedFoldIsRepairedAndTheConstraintsHold) {
   EXPECT_LT(residual(p.m, x), 1e-9);
   for (int i : p.m.fixed) EXPECT_EQ(x[i], p.x[i]) << "fixed variable " << i << " moved";
   EXPECT_TRUE(is_seamless(p.mesh, p.cf, as_parametrization(p.m, x), 1e-9));
+  // Locally injective, not just unflipped: every vertex's (u,v) corner angles sum to 360° (no
+  // cones in a constant field), so the fold did not become a ring that winds twice.
+  const VertexWindings w = vertex_windings(p.mesh, as_parametrization(p.m, x).corner_uv, {}, {}, true);
+  EXPECT_TRUE(w.branch.empty()) << w.branch.size() << " branch points, the first at vertex " << w.branch.front();
+  EXPECT_EQ(w.unjudged, 0);
   // Local: vertices farther than the first region (2 target edge lengths around the bad faces,
   // which lie in the 1-ring of the planted vertex) do not move at all.
   const auto centre = p.mesh.point(VertexHandle(p.vertex));
@@ -263,6 +269,69 @@ TEST(RepairInjectivity, CylinderSeamStaysSeamlessWithIntegerTranslation) {
     EXPECT_EQ(before[k].first, after[k].first);
     EXPECT_LT((before[k].second - after[k].second).norm(), 1e-9) << "seam translation changed";
   }
+}
+
+//! The uv copy of a free vertex of the solved map (the test grids have no seams).
+int free_copy(const TriMesh& mesh, const SolvedMap& m, int vertex) {
+  const FaceHandle f = *mesh.cvf_begin(VertexHandle(vertex));
+  const int c = m.cut.corner_copy[3 * f.idx() + corner_index(mesh, f, VertexHandle(vertex))];
+  EXPECT_FALSE(in_constraints(m, 2 * c) || in_constraints(m, 2 * c + 1)) << "vertex " << vertex << " must be free";
+  return c;
+}
+
+TEST(RepairInjectivity, AFoldNoMoveCanUndoDoesNotHoldBackAnother) {
+  // A 16×16 grid, one grid unit per edge. Fold A: vertex (4,4) pushed across its 1-ring, as in
+  // PlantedFold. Fold B, far away: vertex (12,12) put on the (u,v) of its neighbour (13,12) and
+  // both pinned there, so the two faces on their edge are collapsed whatever the rest does.
+  const TriMesh mesh = make_grid(16, 16, 1.0, 1.0);
+  const CrossField cf = field_from_directions(mesh, constant_directions(mesh, {1, 0, 0}));
+  SolvedMap m = solve(mesh, cf, 1.0 / 16);
+  Eigen::VectorXd x0 = m.x;
+  const int a = free_copy(mesh, m, 4 * 17 + 4), b = free_copy(mesh, m, 12 * 17 + 12), b2 = free_copy(mesh, m, 12 * 17 + 13);
+  x0[2 * a] += 1.7;
+  x0[2 * a + 1] += 0.6;
+  x0.segment<2>(2 * b) = x0.segment<2>(2 * b2);
+  for (int i : {2 * b, 2 * b + 1, 2 * b2, 2 * b2 + 1}) m.fixed.push_back(i);
+  const Eigen::VectorXd a0 = areas(m, x0);
+  ASSERT_GE((a0.array() < -1e-10).count(), 2) << "the test needs fold A";
+  ASSERT_EQ((a0.array().abs() <= 1e-10).count(), 2) << "the test needs B's two collapsed faces";
+  RepairOptions o;
+  o.separate_parts = true;
+  RepairStats st;
+  const Eigen::VectorXd x = repair_injectivity(mesh, m.cut, m.cross, m.S, m.sc.C, m.sc.d, m.fixed, x0, o, &st);
+  const Eigen::VectorXd a1 = areas(m, x);
+  EXPECT_TRUE(st.accepted);
+  EXPECT_GE(st.parts, 2) << "two folds far apart are independent parts";
+  EXPECT_EQ(st.bad_after, 2) << "only B's collapsed faces are left";
+  EXPECT_EQ(st.unintended_after, 0);
+  EXPECT_EQ((a1.array() < -1e-10).count(), 0);
+  EXPECT_EQ((a1.array().abs() <= 1e-10).count(), 2);
+  EXPECT_LT(residual(m, x), 1e-9);
+  for (int i : m.fixed) EXPECT_EQ(x[i], x0[i]);
+}
+
+TEST(RepairInjectivity, APartThatMakesANewBranchPointIsRejected) {
+  // Tell the repair that the planted vertex is a cone of index +4 quarters, whose corners should
+  // sum to 0°: the repaired 1-ring (360°, unflipped) is then a branch point its map did not have
+  // (the folded ring had no winding to judge), with and without the rotation term, so the part is
+  // rejected and the input comes back.
+  PlantedFold p;
+  RepairOptions o;
+  o.vertex_quarters.assign(p.mesh.n_vertices(), 0);
+  o.vertex_quarters[size_t(p.vertex)] = 4;
+  RepairStats st;
+  const Eigen::VectorXd x = repair_injectivity(p.mesh, p.m.cut, p.m.cross, p.m.S, p.m.sc.C, p.m.sc.d, p.m.fixed, p.x, o, &st);
+  EXPECT_EQ(st.parts_branch_rejected, 1);
+  EXPECT_EQ(st.parts_accepted, 0);
+  EXPECT_FALSE(st.accepted);
+  EXPECT_EQ(x, p.x);
+  // With the true indices (all 0) the same fold is repaired: the check rejects only branch points.
+  o.vertex_quarters[size_t(p.vertex)] = 0;
+  const Eigen::VectorXd y = repair_injectivity(p.mesh, p.m.cut, p.m.cross, p.m.S, p.m.sc.C, p.m.sc.d, p.m.fixed, p.x, o, &st);
+  EXPECT_TRUE(st.accepted);
+  EXPECT_EQ(st.parts_branch_rejected, 0);
+  EXPECT_EQ(st.bad_after, 0);
+  EXPECT_EQ((areas(p.m, y).array() <= 1e-10).count(), 0);
 }
 
 TEST(RepairInjectivity, NothingMovesUnderAZeroNewtonBudget) {

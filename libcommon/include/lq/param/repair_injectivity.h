@@ -29,8 +29,8 @@
 //! ahead of C before the elimination. If bad faces remain, the region radius doubles, up to
 //! `max_rounds` rounds; a round that orients no more faces than the last ends the repair.
 //!
-//! Parts: the region falls apart into groups of faces that share no free variable (one per fold,
-//! as a rule). Each part is untangled on its own, with its own ε schedule, line search and stall
+//! Parts (with `separate_parts`; otherwise the region is one part): the region falls apart into
+//! groups of faces that share no free variable (one per fold, as a rule). Each part is untangled on its own, with its own ε schedule, line search and stall
 //! test, and kept only if it has fewer bad faces and no more unintended flips than before, so one
 //! fold that no move can undo (two cones rounded onto one point) neither holds back the line
 //! search of the others nor takes their repair down with it. With the vertex indices given, a
@@ -72,7 +72,8 @@ struct RepairOptions {
   //! Newton steps per ε (the paper minimises to convergence for each ε; a few steps per ε and
   //! more ε updates untangle with fewer steps in all).
   int max_newton_iterations = 3;
-  //! Newton steps of the whole repair, all rounds together.
+  //! Newton steps of the whole repair, all rounds together; a step on one part of a region
+  //! counts as that part's share of the region's faces.
   int max_total_newton_iterations = 300;
   //! Work of the whole repair, in Newton steps over the whole mesh: the faces of the region summed
   //! over all Newton steps stay below max_work · #F. Unlike a time cap it gives the same map on
@@ -84,6 +85,9 @@ struct RepairOptions {
   double max_seconds = 0;
   //! Sparse factorization backend of the Newton systems.
   SparseCholesky::Backend linear_solver = SparseCholesky::Backend::Cholmod;
+  //! Untangle the independent parts of a region one by one, each with its own ε schedule, line
+  //! search, stall test and acceptance (see the file comment); false: the region as one problem.
+  bool separate_parts = false;
   //! Weight ρ of E_orient's term ‖J − Id‖² next to the untangling energy (reduced_untangling.h)
   //! on the first try of every part; 0: the untangling energy alone.
   double rotation_weight = 0;
