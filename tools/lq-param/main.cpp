@@ -59,6 +59,12 @@ void add_options(CLI::App& app, ParamCli& c) {
                "Count branch points (vertices whose (u,v) corner angles do not sum to what their index "
                "implies) as invalid next to the unintended fold-overs: in the stiffening's choice of round "
                "and in the repair, undone when it leaves more of both (experimental)");
+  app.add_flag("--repair-parts", c.options.repair_options.separate_parts,
+               "Untangle each independent part of the repair region on its own, each kept only if it "
+               "orients more faces (experimental: fewer folds on some maps, more on others)");
+  app.add_flag("--repair-reject-branch-points", c.options.repair_options.reject_branch_points,
+               "Retry a repaired part that makes a new branch point with a rotation term, and reject it "
+               "if it still does (experimental: far fewer branch points, but more folds and a worse extraction)");
   app.add_flag("--ascii", c.ascii, "Write ASCII PLY instead of binary little-endian");
 }
 
@@ -91,6 +97,8 @@ nlohmann::json param_parameters(const ParamCli& c, const nlohmann::json& up) {
                      {"round_per_step", options.solver.variables_per_step}, {"repair", options.repair},
                      {"separate_cones", options.separate_cones}, {"fold_aware_rounding", options.fold_aware_rounding},
                      {"branch_points_invalid", options.branch_points_invalid},
+                     {"repair_parts", options.repair_options.separate_parts},
+                     {"repair_reject_branch_points", options.repair_options.reject_branch_points},
                      {"sizing", options.sizing.size() > 0}};
   return params;
 }

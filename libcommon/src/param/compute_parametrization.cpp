@@ -307,7 +307,7 @@ RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOption
   RepairStats repair_stats;
   report(progress, 0.95, "param: injectivity repair");
   RepairOptions ro = options.repair_options;
-  if (options.branch_points_invalid) ro.vertex_quarters = m.quarters;  // the repair then rejects new branch points
+  ro.vertex_quarters = m.quarters;
   ro.boundary_aligned = options.align_boundary;
   const double before = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   if (options.repair_time_fraction > 0)

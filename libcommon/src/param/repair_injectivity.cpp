@@ -181,7 +181,7 @@ std::vector<char> branch_flags(const TriMesh& mesh, const CutMesh& cut, const st
 //! term, dropped if they still make one. Each pass settles the parts next to the new branch points
 //! of the last (a part's vertex can sit on the pinned rim of another part, so a pass can uncover
 //! more).
-void reject_branch_points(const TriMesh& mesh, const CutMesh& cut, const ProjectedCross& cross,
+void drop_branch_point_parts(const TriMesh& mesh, const CutMesh& cut, const ProjectedCross& cross,
                           const std::vector<char>& flip, const std::vector<char>& no_frame, const RepairOptions& o,
                           const repair::ReducedUntangling& R, const std::vector<repair::ReducedUntangling>& parts,
                           const Eigen::VectorXd& x_start, Budget& budget, std::vector<PartResult>& result,
@@ -229,7 +229,7 @@ Eigen::VectorXd repair_round(const TriMesh& mesh, const CutMesh& cut, const Proj
     ++st.parts;
     result[p] = untangle_part(parts[p], cross, flip, o, o.rotation_weight, budget, st);
   }
-  if (!o.vertex_quarters.empty()) reject_branch_points(mesh, cut, cross, flip, no_frame, o, R, parts, x, budget, result, st);
+  if (o.reject_branch_points && !o.vertex_quarters.empty()) drop_branch_point_parts(mesh, cut, cross, flip, no_frame, o, R, parts, x, budget, result, st);
   for (const PartResult& r : result) st.parts_accepted += r.better;
   return R.map(assemble_parts(R, parts, result));
 }

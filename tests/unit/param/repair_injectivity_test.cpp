@@ -317,6 +317,7 @@ TEST(RepairInjectivity, APartThatMakesANewBranchPointIsRejected) {
   // rejected and the input comes back.
   PlantedFold p;
   RepairOptions o;
+  o.reject_branch_points = true;
   o.vertex_quarters.assign(p.mesh.n_vertices(), 0);
   o.vertex_quarters[size_t(p.vertex)] = 4;
   RepairStats st;
@@ -325,6 +326,11 @@ TEST(RepairInjectivity, APartThatMakesANewBranchPointIsRejected) {
   EXPECT_EQ(st.parts_accepted, 0);
   EXPECT_FALSE(st.accepted);
   EXPECT_EQ(x, p.x);
+  // The check is off unless asked for.
+  o.reject_branch_points = false;
+  repair_injectivity(p.mesh, p.m.cut, p.m.cross, p.m.S, p.m.sc.C, p.m.sc.d, p.m.fixed, p.x, o, &st);
+  EXPECT_TRUE(st.accepted);
+  o.reject_branch_points = true;
   // With the true indices (all 0) the same fold is repaired: the check rejects only branch points.
   o.vertex_quarters[size_t(p.vertex)] = 0;
   const Eigen::VectorXd y = repair_injectivity(p.mesh, p.m.cut, p.m.cross, p.m.S, p.m.sc.C, p.m.sc.d, p.m.fixed, p.x, o, &st);

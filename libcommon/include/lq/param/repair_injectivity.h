@@ -37,7 +37,7 @@
 //! part whose result makes a new branch point (a fold turned into a ring that winds twice round a
 //! vertex, next to a cone whose ring winds too little: no face flipped, yet not locally injective)
 //! is untangled again with E_orient's rotation term ‖J − Id‖² added, and rejected if it still
-//! makes one. The map that comes back is never worse: unless the number of bad faces drops, x0 is
+//! makes one (with `reject_branch_points`). The map that comes back is never worse: unless the number of bad faces drops, x0 is
 //! returned unchanged.
 
 #include <vector>
@@ -93,9 +93,11 @@ struct RepairOptions {
   double rotation_weight = 0;
   //! ρ of the second try of a part whose first result made a new branch point; <= 0: no second try.
   double branch_rotation_weight = 1;
-  //! #V, the cross-field index of every vertex in quarter turns (map_validity.h's vertex_quarters):
-  //! with it, a part's result that makes a new branch point (map_validity.h) is tried again with
-  //! the rotation term, and rejected if it still does. Empty: branch points are not checked.
+  //! A part's result that makes a new branch point (map_validity.h) is tried again with the
+  //! rotation term, and rejected if it still does. Needs vertex_quarters.
+  bool reject_branch_points = false;
+  //! #V, the cross-field index of every vertex in quarter turns (map_validity.h's vertex_quarters),
+  //! for reject_branch_points; empty: branch points are not checked.
   std::vector<int> vertex_quarters;
   //! Boundary edges lie on iso-lines, so boundary vertices have a winding to check (map_validity.h).
   bool boundary_aligned = true;
