@@ -250,6 +250,9 @@ std::vector<ReducedUntangling> ReducedUntangling::split(bool separate) const {
       part.w_.push_back(w_[k]);
       part.keeps_frame_.push_back(keeps_frame_[k]);
     }
+    // The whole problem's order of the variables: one part is then the whole problem exactly.
+    std::sort(part.variables_.begin(), part.variables_.end());
+    for (size_t c = 0; c < part.variables_.size(); ++c) col_of[size_t(part.variables_[c])] = int(c);
     std::vector<Eigen::Triplet<double>> t;
     part.ql_.resize(Eigen::Index(rows.size()));
     for (size_t r = 0; r < rows.size(); ++r) {
