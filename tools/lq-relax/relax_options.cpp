@@ -25,6 +25,14 @@ void add_relax_options(CLI::App& app, relax::RelaxOptions& options, double& feat
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-sweeps", options.max_sweeps, "Bound on the sweeps over all vertices (0: copy the input)")
       ->capture_default_str()->check(cli::non_negative());
+  app.add_option("--full-sweeps", options.full_sweeps,
+                 "Sweeps over all vertices; the later sweeps (up to --max-sweeps) move only the vertices of quads below "
+                 "0.2 scaled Jacobian or with a folded corner, and their neighbours")
+      ->capture_default_str()->check(cli::non_negative());
+  app.add_option("--over-relaxation", options.over_relaxation,
+                 "Steps of vertices whose corners are all valid first try this multiple of the Newton step, then the "
+                 "Newton step and its halvings (successive over-relaxation), in [1, 2); 1: plain Newton steps")
+      ->capture_default_str()->check(CLI::Range(1.0, 1.999));
   app.add_option("--keep-jacobian", options.keep_jacobian,
                  "A quad's scaled Jacobian may fall to min(its input value, this), never below (dimensionless, in [-1, 1])")
       ->capture_default_str()->check(CLI::Range(-1.0, 1.0));

@@ -20,7 +20,7 @@ nlohmann::json relaxation_json(const relax::RelaxStats& r) {
           {"fixed_vertices", r.fixed_vertices},     {"watched_input_samples", r.watched_samples},
           {"watched_cells", r.watched_cells},
           {"shape_iterations", r.shape_iterations},
-          {"shape_moves_taken_back", r.shape_taken_back}, {"sweeps", r.sweeps},
+          {"shape_moves_taken_back", r.shape_taken_back}, {"sweeps", r.sweeps}, {"local_sweeps", r.local_sweeps},
           {"accepted_steps", r.accepted_steps},     {"rejected_steps", r.rejected_steps},
           {"max_displacement_over_s", r.max_displacement},
           {"folded_corners_before", r.folded_corners_before}, {"folded_corners_after", r.folded_corners_after},
@@ -30,7 +30,7 @@ nlohmann::json relaxation_json(const relax::RelaxStats& r) {
 }
 
 nlohmann::json options_json(const relax::RelaxOptions& o) {
-  return {{"max_sweeps", o.max_sweeps}, {"max_displacement", o.max_displacement},
+  return {{"max_sweeps", o.max_sweeps}, {"full_sweeps", o.full_sweeps}, {"over_relaxation", o.over_relaxation}, {"max_displacement", o.max_displacement},
           {"smoothing_displacement", o.smoothing_displacement},
           {"keep_jacobian", o.keep_jacobian}, {"size_weight", o.size_weight},
           {"smoothing_size_weight", o.smoothing_size_weight},

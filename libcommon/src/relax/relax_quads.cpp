@@ -58,9 +58,12 @@ class Relaxer {
   Eigen::Vector3d project(int v, const Eigen::Vector3d& y, double reach, int* segment, SurfacePoint* where) const;
   bool center_within_limit(int q, int v, const Eigen::Vector3d& x, SurfacePoint& hint) const;
   int tangent_basis(int v, Eigen::Matrix<double, 3, 2>& basis) const;
-  Eigen::Vector3d newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims) const;
+  Eigen::Vector3d newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims, double* e0) const;
   bool relax_vertex(int v, double eps);
   bool try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0);
+  std::vector<char> low_quad_region() const;
+  bool sweep(const std::vector<char>& active, double eps, std::vector<char>& next, RelaxStats& stats);
+  void sweeps(const Progress& progress, RelaxStats& stats);
   void count_low_quads(RelaxStats& stats) const;
   void shape_iterations(RelaxStats& stats);
   double shape_step(const ShapeSolve& solver, const std::vector<int>& quad_face, RelaxStats& stats);
@@ -307,10 +310,12 @@ int Relaxer::tangent_basis(int v, Eigen::Matrix<double, 3, 2>& basis) const {
 
 // Newton direction in the basis, with the Hessian from forward differences of the exact
 // gradient and its eigenvalues clamped positive (a descent direction even where it is indefinite).
-Eigen::Vector3d Relaxer::newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims) const {
+Eigen::Vector3d Relaxer::newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims,
+                                          double* e0) const {
   const Eigen::Vector3d x = pos_[size_t(v)];
   Eigen::Vector3d g3;
-  local_energy(v, x, eps, &g3);
+  *e0 = local_energy(v, x, eps, &g3);
+  if (!std::isfinite(*e0)) return Eigen::Vector3d::Zero();
   Eigen::Vector2d g = Eigen::Vector2d::Zero();
   Eigen::Matrix2d H = Eigen::Matrix2d::Identity();
   const double h = 1e-4 * s_;
@@ -343,9 +348,8 @@ bool Relaxer::relax_vertex(int v, double eps) {
   Eigen::Matrix<double, 3, 2> basis;
   const int dims = tangent_basis(v, basis);
   if (dims == 0) return false;
-  const double e0 = local_energy(v, pos_[size_t(v)], eps, nullptr);
-  if (!std::isfinite(e0)) return false;
-  const Eigen::Vector3d d = newton_direction(v, eps, basis, dims);
+  double e0 = 0;
+  const Eigen::Vector3d d = newton_direction(v, eps, basis, dims, &e0);
   if (!(d.norm() > 0)) return false;
   // Untangling may need the whole bound; shape improvement of valid corners stays closer to the
   // extraction (the distance to the input is the extraction's).
@@ -354,12 +358,14 @@ bool Relaxer::relax_vertex(int v, double eps) {
   return try_step(v, d, bound, eps, e0);
 }
 
-// Move v along d, halving the step until the projected position lowers the corner energy below
-// e0 and is acceptable; true if it moved.
+// Move v along d until the projected position lowers the corner energy below e0 and is
+// acceptable: steps of valid corners try over_relaxation * d first (successive over-relaxation:
+// the sweeps converge in fewer passes), then d, d/2, ... d/2^11; true if it moved.
 bool Relaxer::try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0) {
   const Eigen::Vector3d x = pos_[size_t(v)];
-  double t = 1.0;
-  for (int k = 0; k < kHalvings; ++k, t *= 0.5) {
+  const bool over = !(eps > 0) && options_.over_relaxation != 1.0;
+  double t = over ? options_.over_relaxation : 1.0;
+  for (int k = over ? -1 : 0; k < kHalvings; ++k, t = k == 0 ? 1.0 : 0.5 * t) {
     int segment = roles_.segment[size_t(v)];
     SurfacePoint where;
     const Eigen::Vector3d y = project(v, x + t * d, 2 * t * d.norm() + kStillFraction * s_, &segment, &where);
@@ -497,6 +503,77 @@ void Relaxer::shape_iterations(RelaxStats& stats) {
   }
 }
 
+// Vertices of quads below the reporting threshold or with a folded corner, and every vertex
+// sharing a quad with one of them: where the later sweeps still have work.
+std::vector<char> Relaxer::low_quad_region() const {
+  std::vector<char> low_vertex(pos_.size(), 0), region(pos_.size(), 0);
+  for (size_t q = 0; q < quads_.faces.size(); ++q) {
+    const auto& f = quads_.faces[q];
+    if (f.size() != 4) continue;
+    bool low = quad_jacobian_with(int(q), -1, {}) < kLowJacobian;
+    for (int j = 0; j < 4 && !low; ++j) {
+      const Eigen::Vector3d a = corner_point(int(q), j, -1, {}), b = corner_point(int(q), j + 1, -1, {}),
+                            c = corner_point(int(q), j + 3, -1, {});
+      low = !((b - a).cross(c - a).dot(normal_[q]) > 0);
+    }
+    if (low)
+      for (int w : f) low_vertex[size_t(w)] = 1;
+  }
+  for (size_t v = 0; v < pos_.size(); ++v) {
+    if (!low_vertex[v]) continue;
+    for (const Incidence& in : incident_[v])
+      for (int w : quads_.faces[size_t(in.quad)]) region[size_t(w)] = 1;
+  }
+  return region;
+}
+
+// One Gauss-Seidel sweep over the active vertices in index order; `next` gets the vertices to
+// visit in the next sweep. Returns whether any vertex moved.
+bool Relaxer::sweep(const std::vector<char>& active, double eps, std::vector<char>& next, RelaxStats& stats) {
+  std::fill(next.begin(), next.end(), 0);
+  bool any = false;
+  for (size_t v = 0; v < pos_.size(); ++v) {
+    if (!active[v]) continue;
+    const bool folded = has_folded_corner(int(v));
+    const Eigen::Vector3d before = pos_[v];
+    if (relax_vertex(int(v), folded ? eps : 0.0)) ++stats.accepted_steps;
+    else ++stats.rejected_steps;
+    // Neighbours' energies depend on v: wake them when v moved; folded vertices stay awake.
+    const bool moved = (pos_[v] - before).norm() > kStillFraction * s_;
+    if (!moved && !folded) continue;
+    any = any || moved;
+    for (const Incidence& in : incident_[v])
+      for (int w : quads_.faces[size_t(in.quad)]) next[size_t(w)] = roles_.role[size_t(w)] != VertexRole::Fixed;
+  }
+  return any;
+}
+
+// The sweeps: full_sweeps over every vertex that moved or has a neighbour that moved, then, up
+// to max_sweeps, over those of them in the region of the low quads. The untangling
+// regularization halves every sweep.
+void Relaxer::sweeps(const Progress& progress, RelaxStats& stats) {
+  std::vector<char> active(pos_.size(), 0), next(pos_.size(), 0);
+  for (size_t v = 0; v < pos_.size(); ++v) active[v] = roles_.role[v] != VertexRole::Fixed && !incident_[v].empty();
+  double eps = 1.0;
+  for (int k = 0; k < options_.max_sweeps; ++k) {
+    report(progress, double(k) / options_.max_sweeps, "relaxing");
+    freeze_quad_normals();
+    if (k >= options_.full_sweeps) {
+      const std::vector<char> region = low_quad_region();
+      for (size_t v = 0; v < active.size(); ++v) active[v] = active[v] && region[v];
+      ++stats.local_sweeps;
+    }
+    const bool any = sweep(active, eps, next, stats);
+    stats.sweeps = k + 1;
+    std::swap(active, next);
+    eps = std::max(kEpsilonMin, 0.5 * eps);
+    if (!any) {
+      stats.converged = true;
+      break;
+    }
+  }
+}
+
 QuadMesh Relaxer::run(const Progress& progress, RelaxStats& stats) {
   count_roles(stats);
   stats.watched_samples = coverage_.watched_samples();
@@ -506,36 +583,7 @@ QuadMesh Relaxer::run(const Progress& progress, RelaxStats& stats) {
   const std::clock_t c0 = std::clock();
   shape_iterations(stats);
   stats.shape_cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
-  std::vector<char> active(pos_.size(), 0), next(pos_.size(), 0);
-  for (size_t v = 0; v < pos_.size(); ++v) active[v] = roles_.role[v] != VertexRole::Fixed && !incident_[v].empty();
-  double eps_sweep = 1.0;
-  for (int sweep = 0; sweep < options_.max_sweeps; ++sweep) {
-    report(progress, double(sweep) / options_.max_sweeps, "relaxing");
-    freeze_quad_normals();
-    std::fill(next.begin(), next.end(), 0);
-    bool any = false;
-    for (size_t v = 0; v < pos_.size(); ++v) {
-      if (!active[v]) continue;
-      const bool folded = has_folded_corner(int(v));
-      const Eigen::Vector3d before = pos_[v];
-      if (relax_vertex(int(v), folded ? eps_sweep : 0.0)) ++stats.accepted_steps;
-      else ++stats.rejected_steps;
-      // Neighbours' energies depend on v: wake them when v moved; folded vertices stay awake.
-      if ((pos_[v] - before).norm() > kStillFraction * s_ || folded) {
-        any = any || (pos_[v] - before).norm() > kStillFraction * s_;
-        for (const Incidence& in : incident_[v])
-          for (int w : quads_.faces[size_t(in.quad)])
-            next[size_t(w)] = roles_.role[size_t(w)] != VertexRole::Fixed;
-      }
-    }
-    stats.sweeps = sweep + 1;
-    std::swap(active, next);
-    eps_sweep = std::max(kEpsilonMin, 0.5 * eps_sweep);
-    if (!any) {
-      stats.converged = true;
-      break;
-    }
-  }
+  sweeps(progress, stats);
   freeze_quad_normals();
   stats.folded_corners_after = count_folded_corners();
   count_low_quads(stats);
@@ -550,7 +598,8 @@ QuadMesh Relaxer::run(const Progress& progress, RelaxStats& stats) {
 
 void check_options(double s, const RelaxOptions& o) {
   if (!(s > 0) || !std::isfinite(s)) throw InputError("relax: the target edge length s must be positive");
-  if (o.max_sweeps < 0) throw InputError("relax: the number of sweeps must be >= 0");
+  if (o.max_sweeps < 0 || o.full_sweeps < 0) throw InputError("relax: the numbers of sweeps must be >= 0");
+  if (!(o.over_relaxation >= 1 && o.over_relaxation < 2)) throw InputError("relax: the over-relaxation must be in [1, 2)");
   if (!(o.max_displacement >= 0) || !(o.smoothing_displacement >= 0))
     throw InputError("relax: the displacement bounds must be >= 0");
   if (!(o.keep_jacobian >= -1 && o.keep_jacobian <= 1)) throw InputError("relax: keep_jacobian must be in [-1, 1]");

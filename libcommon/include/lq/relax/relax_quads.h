@@ -17,7 +17,10 @@
 //!  - no incident edge becomes shorter than min(its current length, 5% of s) (vertices never merge),
 //!  - no incident quad's centre gets farther from the input surface than deviation_share allows,
 //!  - the input stays as close to the quads as hausdorff_growth allows (coverage_guard.h);
-//! else the step is halved, and after 12 halvings the vertex stays where it is. Corners that start
+//! else the step is halved, and after 12 halvings the vertex stays where it is (steps of valid
+//! corners first try over_relaxation times the Newton step). The first full_sweeps sweeps visit
+//! every vertex that moved or has a moving neighbour; the later ones only those near quads that
+//! are still below 0.2 scaled Jacobian or folded. Corners that start
 //! folded get the regularized energy (eps > 0, halved every sweep down to 1e-3) until they unfold:
 //! the untangling phase of Garanzha et al. 2021, applied vertex by vertex.
 //! Vertices that stay put: the corners of the curve network, vertices of non-quad faces, quad
@@ -31,7 +34,13 @@ namespace lq::relax {
 
 //! \brief Options of relax_quads(); each default is the one lq-relax --help shows.
 struct RelaxOptions {
-  int max_sweeps = 30;             //!< bound on the Gauss-Seidel sweeps over all vertices
+  int max_sweeps = 30;             //!< bound on the Gauss-Seidel sweeps
+  //! Sweeps over all vertices; the later ones (up to max_sweeps) visit only the vertices of quads
+  //! below 0.2 scaled Jacobian or with a folded corner and the vertices sharing a quad with them
+  int full_sweeps = 15;
+  //! Steps of vertices whose corners are all valid first try this multiple of the Newton step
+  //! (successive over-relaxation), then the Newton step and its halvings; in [1, 2), 1: plain
+  double over_relaxation = 1.5;
   double max_displacement = 0.5;   //!< largest distance of a vertex from its original position, fraction of s
   //! The same bound for steps of vertices whose corners are all valid (not untangling), fraction of s
   double smoothing_displacement = 0.4;
@@ -69,6 +78,7 @@ struct RelaxStats {
   int shape_iterations = 0;  //!< local/global shape iterations run
   long shape_taken_back = 0; //!< vertex moves of the shape iterations taken back (a bound broken)
   int sweeps = 0;            //!< sweeps run
+  int local_sweeps = 0;      //!< of those, sweeps over the low quads' region only (after full_sweeps)
   long accepted_steps = 0;   //!< vertex moves accepted
   long rejected_steps = 0;   //!< vertex solves where no trial position was acceptable
   double max_displacement = 0;  //!< largest distance moved from the original position, fraction of s
