@@ -62,7 +62,7 @@ TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
   // equal-legs terms do, and they are weighted up to converge in fewer sweeps.
   o.smoothing_size_weight = 0.5;
   o.aspect_weight = 0.2;
-  o.max_sweeps = 400;
+  o.max_sweeps = o.full_sweeps = 400;
   RelaxStats st;
   const QuadMesh out = relax_quads(jittered, plane, h, o, {}, &st);
   EXPECT_EQ(out.faces, jittered.faces);
@@ -120,7 +120,7 @@ TEST(RelaxQuads, SizingFieldMovesTheGridTowardsTheSmallerSizesSide) {
   }
   RelaxOptions o;
   o.smoothing_size_weight = 1.0;
-  o.max_sweeps = 100;
+  o.max_sweeps = o.full_sweeps = 100;
   const QuadMesh uniform = relax_quads(grid, plane, h, o);
   const QuadMesh sized = relax_quads(grid, plane, h, o, {}, nullptr, sizing);
   EXPECT_EQ(sized.faces, grid.faces);
@@ -136,6 +136,89 @@ TEST(RelaxQuads, SizingFieldMovesTheGridTowardsTheSmallerSizesSide) {
   EXPECT_GT(element_quality(sized, h).scaled_jacobian_min, 0.5);
   EXPECT_THROW(relax_quads(grid, plane, h, o, {}, nullptr, Eigen::VectorXd::Constant(3, h)), InputError);
   EXPECT_THROW(relax_quads(grid, plane, h, o, {}, nullptr, Eigen::VectorXd::Zero(sizing.size())), InputError);
+}
+
+TEST(RelaxQuads, PlainAndOverRelaxedSweepsReachTheSameRegularGrid) {
+  // Over-relaxation changes the path, not the minimizer: with plain Newton steps and with 1.5
+  // times them, the jittered grid ends at the regular grid, and the longer first trials get there
+  // in fewer sweeps (the stopping rule: no vertex moved more than 1e-3 s).
+  const int n = 8;
+  const double h = 0.125;
+  const QuadMesh regular = quad_grid(n, h);
+  const QuadMesh jittered = jittered_grid(n, h);
+  const TriMesh plane = test::make_grid(4, 4, 1.0, 1.0);
+  RelaxOptions o;
+  o.shape_iterations = 0;
+  o.smoothing_size_weight = 0.5;
+  o.aspect_weight = 0.2;
+  o.max_sweeps = o.full_sweeps = 400;
+  RelaxStats plain_stats, over_stats;
+  o.over_relaxation = 1.0;
+  const QuadMesh plain = relax_quads(jittered, plane, h, o, {}, &plain_stats);
+  o.over_relaxation = 1.5;
+  const QuadMesh over = relax_quads(jittered, plane, h, o, {}, &over_stats);
+  EXPECT_TRUE(plain_stats.converged);
+  EXPECT_TRUE(over_stats.converged);
+  EXPECT_LT(over_stats.sweeps, plain_stats.sweeps);
+  EXPECT_EQ(plain_stats.local_sweeps, 0);
+  for (Eigen::Index v = 0; v < over.vertices.rows(); ++v) {
+    EXPECT_LT((plain.vertices.row(v) - regular.vertices.row(v)).norm(), 1e-2 * h) << "vertex " << v;
+    EXPECT_LT((over.vertices.row(v) - regular.vertices.row(v)).norm(), 1e-2 * h) << "vertex " << v;
+  }
+}
+
+TEST(RelaxQuads, SweepsAfterTheFullOnesMoveOnlyVerticesNearLowQuads) {
+  // A slightly jittered grid (every quad far above 0.2 and above keep_jacobian, so none can fall
+  // to 0.2) with one vertex pushed over its neighbour: with no full sweep, only the vertices of
+  // quads that share a vertex with the folded quads move (at most two rings around the pushed
+  // vertex), the fold is undone, and every other vertex stays exactly where it was.
+  const int n = 10;
+  const double h = 1.0 / n;
+  QuadMesh q = quad_grid(n, h);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.04 * h, 0.04 * h);
+  for (int j = 1; j < n; ++j)
+    for (int i = 1; i < n; ++i) q.vertices.row(j * (n + 1) + i) += Eigen::RowVector3d(u(rng), u(rng), 0);
+  const int ci = 5, cj = 5, v = cj * (n + 1) + ci;
+  q.vertices(v, 0) += 1.2 * h;  // past its right neighbour
+  q.vertices(v, 1) += 0.3 * h;
+  ASSERT_GT(element_quality(q, h).inverted_quads, 0);
+  const TriMesh plane = test::make_grid(4, 4, 1.0, 1.0);
+  RelaxOptions o;
+  o.shape_iterations = 0;
+  o.max_displacement = 1.0;
+  o.full_sweeps = 0;
+  o.max_sweeps = 60;
+  RelaxStats st;
+  const QuadMesh out = relax_quads(q, plane, h, o, {}, &st);
+  EXPECT_EQ(st.local_sweeps, st.sweeps);
+  EXPECT_GT(st.accepted_steps, 0);
+  EXPECT_EQ(element_quality(out, h).inverted_quads, 0);
+  int moved_near = 0;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const int w = j * (n + 1) + i;
+      const double moved = (out.vertices.row(w) - q.vertices.row(w)).norm();
+      // Only the four quads around the pushed vertex start low (the others cannot fall below
+      // 0.5): their vertices lie within one ring of it, the vertices sharing a quad with those
+      // within two.
+      if (std::abs(i - ci) > 2 || std::abs(j - cj) > 2) EXPECT_EQ(moved, 0.0) << "vertex " << i << "," << j;
+      else if (moved > 0) ++moved_near;
+    }
+  EXPECT_GT(moved_near, 1);
+}
+
+TEST(RelaxQuads, SweepOptionsOutOfRangeAreRefused) {
+  const QuadMesh q = quad_grid(2, 0.5);
+  const TriMesh plane = test::make_grid(2, 2, 1.0, 1.0);
+  for (double w : {0.5, 2.0, std::nan("")}) {
+    RelaxOptions o;
+    o.over_relaxation = w;
+    EXPECT_THROW(relax_quads(q, plane, 0.5, o), InputError) << "over-relaxation " << w;
+  }
+  RelaxOptions o;
+  o.full_sweeps = -1;
+  EXPECT_THROW(relax_quads(q, plane, 0.5, o), InputError);
 }
 
 TEST(RelaxQuads, InvertedQuadPlantedInAValidGridIsUntangled) {
