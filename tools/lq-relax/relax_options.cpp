@@ -30,7 +30,8 @@ void add_relax_options(CLI::App& app, relax::RelaxOptions& options, double& feat
                  "0.2 scaled Jacobian or with a folded corner, and their neighbours")
       ->capture_default_str()->check(cli::non_negative());
   app.add_option("--over-relaxation", options.over_relaxation,
-                 "Steps of vertices whose corners are all valid first try this multiple of the Newton step, then the "
+                 "Steps of vertices whose corners are all valid, away from quads below 0.2 scaled Jacobian or folded, "
+                 "first try this multiple of the Newton step, then the "
                  "Newton step and its halvings (successive over-relaxation), in [1, 2); 1: plain Newton steps")
       ->capture_default_str()->check(CLI::Range(1.0, 1.999));
   app.add_option("--keep-jacobian", options.keep_jacobian,

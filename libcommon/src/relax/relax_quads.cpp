@@ -59,10 +59,11 @@ class Relaxer {
   bool center_within_limit(int q, int v, const Eigen::Vector3d& x, SurfacePoint& hint) const;
   int tangent_basis(int v, Eigen::Matrix<double, 3, 2>& basis) const;
   Eigen::Vector3d newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims, double* e0) const;
-  bool relax_vertex(int v, double eps);
-  bool try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0);
+  bool relax_vertex(int v, double eps, bool over);
+  bool try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0, bool over);
   std::vector<char> low_quad_region() const;
-  bool sweep(const std::vector<char>& active, double eps, std::vector<char>& next, RelaxStats& stats);
+  bool sweep(const std::vector<char>& active, const std::vector<char>& near_low, double eps, std::vector<char>& next,
+             RelaxStats& stats);
   void sweeps(const Progress& progress, RelaxStats& stats);
   void count_low_quads(RelaxStats& stats) const;
   void shape_iterations(RelaxStats& stats);
@@ -343,8 +344,8 @@ Eigen::Vector3d Relaxer::newton_direction(int v, double eps, const Eigen::Matrix
   return d;
 }
 
-// One damped Newton step of vertex v; true if it moved.
-bool Relaxer::relax_vertex(int v, double eps) {
+// One damped Newton step of vertex v (over: an over-relaxed first trial allowed); true if it moved.
+bool Relaxer::relax_vertex(int v, double eps, bool over) {
   Eigen::Matrix<double, 3, 2> basis;
   const int dims = tangent_basis(v, basis);
   if (dims == 0) return false;
@@ -355,15 +356,16 @@ bool Relaxer::relax_vertex(int v, double eps) {
   // extraction (the distance to the input is the extraction's).
   const double bound = (eps > 0 ? options_.max_displacement
                                 : std::min(options_.max_displacement, options_.smoothing_displacement)) * s_;
-  return try_step(v, d, bound, eps, e0);
+  return try_step(v, d, bound, eps, e0, over);
 }
 
 // Move v along d until the projected position lowers the corner energy below e0 and is
-// acceptable: steps of valid corners try over_relaxation * d first (successive over-relaxation:
-// the sweeps converge in fewer passes), then d, d/2, ... d/2^11; true if it moved.
-bool Relaxer::try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0) {
+// acceptable: steps of valid corners, when `over_relax`, try over_relaxation * d first
+// (successive over-relaxation: the sweeps converge in fewer passes), then d, d/2, ... d/2^11;
+// true if it moved.
+bool Relaxer::try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0, bool over_relax) {
   const Eigen::Vector3d x = pos_[size_t(v)];
-  const bool over = !(eps > 0) && options_.over_relaxation != 1.0;
+  const bool over = over_relax && !(eps > 0) && options_.over_relaxation != 1.0;
   double t = over ? options_.over_relaxation : 1.0;
   for (int k = over ? -1 : 0; k < kHalvings; ++k, t = k == 0 ? 1.0 : 0.5 * t) {
     int segment = roles_.segment[size_t(v)];
@@ -528,15 +530,18 @@ std::vector<char> Relaxer::low_quad_region() const {
 }
 
 // One Gauss-Seidel sweep over the active vertices in index order; `next` gets the vertices to
-// visit in the next sweep. Returns whether any vertex moved.
-bool Relaxer::sweep(const std::vector<char>& active, double eps, std::vector<char>& next, RelaxStats& stats) {
+// visit in the next sweep. Vertices near low quads take no over-relaxed steps: around a fold that
+// is being undone, longer steps of its valid neighbours can close the room it needs. Returns
+// whether any vertex moved.
+bool Relaxer::sweep(const std::vector<char>& active, const std::vector<char>& near_low, double eps,
+                    std::vector<char>& next, RelaxStats& stats) {
   std::fill(next.begin(), next.end(), 0);
   bool any = false;
   for (size_t v = 0; v < pos_.size(); ++v) {
     if (!active[v]) continue;
     const bool folded = has_folded_corner(int(v));
     const Eigen::Vector3d before = pos_[v];
-    if (relax_vertex(int(v), folded ? eps : 0.0)) ++stats.accepted_steps;
+    if (relax_vertex(int(v), folded ? eps : 0.0, !near_low[v])) ++stats.accepted_steps;
     else ++stats.rejected_steps;
     // Neighbours' energies depend on v: wake them when v moved; folded vertices stay awake.
     const bool moved = (pos_[v] - before).norm() > kStillFraction * s_;
@@ -558,12 +563,12 @@ void Relaxer::sweeps(const Progress& progress, RelaxStats& stats) {
   for (int k = 0; k < options_.max_sweeps; ++k) {
     report(progress, double(k) / options_.max_sweeps, "relaxing");
     freeze_quad_normals();
+    const std::vector<char> near_low = low_quad_region();
     if (k >= options_.full_sweeps) {
-      const std::vector<char> region = low_quad_region();
-      for (size_t v = 0; v < active.size(); ++v) active[v] = active[v] && region[v];
+      for (size_t v = 0; v < active.size(); ++v) active[v] = active[v] && near_low[v];
       ++stats.local_sweeps;
     }
-    const bool any = sweep(active, eps, next, stats);
+    const bool any = sweep(active, near_low, eps, next, stats);
     stats.sweeps = k + 1;
     std::swap(active, next);
     eps = std::max(kEpsilonMin, 0.5 * eps);

@@ -18,7 +18,7 @@
 //!  - no incident quad's centre gets farther from the input surface than deviation_share allows,
 //!  - the input stays as close to the quads as hausdorff_growth allows (coverage_guard.h);
 //! else the step is halved, and after 12 halvings the vertex stays where it is (steps of valid
-//! corners first try over_relaxation times the Newton step). The first full_sweeps sweeps visit
+//! corners away from low or folded quads first try over_relaxation times the Newton step). The first full_sweeps sweeps visit
 //! every vertex that moved or has a moving neighbour; the later ones only those near quads that
 //! are still below 0.2 scaled Jacobian or folded. Corners that start
 //! folded get the regularized energy (eps > 0, halved every sweep down to 1e-3) until they unfold:
@@ -38,8 +38,9 @@ struct RelaxOptions {
   //! Sweeps over all vertices; the later ones (up to max_sweeps) visit only the vertices of quads
   //! below 0.2 scaled Jacobian or with a folded corner and the vertices sharing a quad with them
   int full_sweeps = 15;
-  //! Steps of vertices whose corners are all valid first try this multiple of the Newton step
-  //! (successive over-relaxation), then the Newton step and its halvings; in [1, 2), 1: plain
+  //! Steps of vertices whose corners are all valid, away from quads below 0.2 or folded, first
+  //! try this multiple of the Newton step (successive over-relaxation), then the Newton step and
+  //! its halvings; in [1, 2), 1: plain
   double over_relaxation = 1.5;
   double max_displacement = 0.5;   //!< largest distance of a vertex from its original position, fraction of s
   //! The same bound for steps of vertices whose corners are all valid (not untangling), fraction of s
