@@ -287,14 +287,16 @@ INSTANTIATE_TEST_SUITE_P(Flags, RelaxOptionOutOfRange,
                                            "--size-weight -1", "--smoothing-size-weight -1", "--aspect-weight 2",
                                            "--deviation-share -1", "--hausdorff-growth -0.01",
                                            "--hausdorff-growth nan", "--feature-angle 0", "--feature-angle 190",
-                                           "--reference-length -1"));
+                                           "--reference-length -1", "--full-sweeps -1", "--over-relaxation 2",
+                                           "--over-relaxation 0.9"));
 
 TEST(Relax, HelpExplainsEveryFlagWithItsDefault) {
   const auto r = run_command(relax() + " --help");
   ASSERT_EQ(r.exit_code, 0);
   for (const char* flag : {"--max-displacement", "--max-sweeps", "--keep-jacobian", "--size-weight", "--aspect-weight",
                            "--deviation-share", "--feature-angle", "--reference-length", "--input", "--shape-iterations",
-                           "--shape-damping", "--shape-size-weight", "--hausdorff-growth", "Exit status"})
+                           "--shape-damping", "--shape-size-weight", "--hausdorff-growth", "--full-sweeps",
+                           "--over-relaxation", "Exit status"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   EXPECT_NE(r.out.find("fraction of s"), std::string::npos);
 }
