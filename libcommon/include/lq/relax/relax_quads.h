@@ -37,11 +37,12 @@ struct RelaxOptions {
   int max_sweeps = 30;             //!< bound on the Gauss-Seidel sweeps
   //! Sweeps over all vertices; the later ones (up to max_sweeps) visit only the vertices of quads
   //! below 0.2 scaled Jacobian or with a folded corner and the vertices sharing a quad with them
-  int full_sweeps = 15;
+  //! (opt-in, e.g. 15: fewer sweeps' work, at some cost in angle deviation)
+  int full_sweeps = 30;
   //! Steps of vertices whose corners are all valid, away from quads below 0.2 or folded, first
   //! try this multiple of the Newton step (successive over-relaxation), then the Newton step and
-  //! its halvings; in [1, 2), 1: plain
-  double over_relaxation = 1.5;
+  //! its halvings; in [1, 2), 1: plain (opt-in: it changes which of the folds get undone)
+  double over_relaxation = 1.0;
   double max_displacement = 0.5;   //!< largest distance of a vertex from its original position, fraction of s
   //! The same bound for steps of vertices whose corners are all valid (not untangling), fraction of s
   double smoothing_displacement = 0.4;
