@@ -24,7 +24,7 @@ nlohmann::json read_report_json(const ReadReport& r) {
           {"boundary_edges", r.boundary_edges}};
 }
 
-nlohmann::json normals_stats_json(const InputMesh& in, double bbox_diagonal, const NormalFilterResult& r) {
+nlohmann::json normals_stats_json(const InputMesh& in, double bbox_diagonal, const NormalFilterStats& r) {
   return {{"vertices", in.mesh.n_vertices()},
           {"faces", in.mesh.n_faces()},
           {"bbox_diagonal", bbox_diagonal},

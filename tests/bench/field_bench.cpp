@@ -73,7 +73,7 @@ int run_bench() {
         o.sigma = sigma;
         o.threads = 2;
         if (static_cast<long>(mesh.n_faces()) > diffusion_above) o.method = NormalFilterOptions::Method::Diffusion;
-        N = filter_normals(mesh, o).normals;
+        N = filter_normals(mesh, o);
       }
       const double t_normals = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       for (const std::string& solver : solvers) {

@@ -96,10 +96,11 @@ void run_scale(const TriMesh& mesh, const BenchArgs& args, double frac, double d
   NormalFilterOptions o = args.options;
   o.sigma = frac * diag / 2;
   o.method = NormalFilterOptions::Method::Gaussian;
-  NormalFilterResult g;
+  NormalFilterStats g;
+  Eigen::MatrixX3d g_normals;
   if (run_g || run_e) {
     const std::clock_t c0 = std::clock();
-    g = filter_normals(mesh, o);
+    g_normals = filter_normals(mesh, o, {}, &g);
     std::printf("gaussian  s=%.0f%% sigma=%.4g: %.2f s wall (%.2f s cpu), %.0f faces/s, threads %d, "
                 "mean ball %.0f faces, flipped %d, angle n-n^ mean %.2f max %.1f deg, peak RSS %.0f MB\n",
                 100 * frac, o.sigma, g.seconds, cpu_seconds_since(c0), mesh.n_faces() / g.seconds, g.threads,
@@ -110,8 +111,9 @@ void run_scale(const TriMesh& mesh, const BenchArgs& args, double frac, double d
   if (run_e) {
     NormalFilterOptions e = o;
     e.cluster_radius = 0;
-    const NormalFilterResult x = filter_normals(mesh, e);
-    const Eigen::Vector3d st = normal_angle_stats_deg(x.normals, g.normals);
+    NormalFilterStats x;
+    const Eigen::MatrixX3d x_normals = filter_normals(mesh, e, {}, &x);
+    const Eigen::Vector3d st = normal_angle_stats_deg(x_normals, g_normals);
     std::printf("exact     s=%.0f%%: %.2f s wall, ratio exact/clustered %.2f; angle exact-clustered "
                 "mean %.4f, 95%% %.4f, max %.2f deg; flipped %d vs %d; mean ball %.0f faces\n",
                 100 * frac, x.seconds, x.seconds / g.seconds, st[0], st[2], st[1], x.flipped_faces, g.flipped_faces,
@@ -121,7 +123,8 @@ void run_scale(const TriMesh& mesh, const BenchArgs& args, double frac, double d
   if (!run_d) return;
   o.method = NormalFilterOptions::Method::Diffusion;
   const std::clock_t c0 = std::clock();
-  const NormalFilterResult d = filter_normals(mesh, o, phase_printer());
+  NormalFilterStats d;
+  const Eigen::MatrixX3d d_normals = filter_normals(mesh, o, phase_printer(), &d);
   std::printf("diffusion s=%.0f%% sigma=%.4g steps=%d solver=%s: %.2f s wall (%.2f s cpu), %.0f faces/s, "
               "flipped %d, angle n-n^ mean %.2f max %.1f deg, peak RSS %.0f MB\n",
               100 * frac, o.sigma, o.diffusion_steps,
@@ -129,7 +132,7 @@ void run_scale(const TriMesh& mesh, const BenchArgs& args, double frac, double d
               cpu_seconds_since(c0), mesh.n_faces() / d.seconds, d.flipped_faces, d.mean_angle_deg,
               d.max_angle_deg, peak_rss_mb());
   if (run_g) {
-    const Eigen::Vector3d st = normal_angle_stats_deg(g.normals, d.normals);
+    const Eigen::Vector3d st = normal_angle_stats_deg(g_normals, d_normals);
     std::printf("gaussian vs diffusion s=%.0f%%: mean %.3f deg, 95%% %.3f deg, max %.2f deg\n", 100 * frac, st[0],
                 st[2], st[1]);
   }

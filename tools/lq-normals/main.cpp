@@ -134,9 +134,10 @@ void run(NormalsCli& c, cli::ToolContext& ctx) {
   if (c.quads_opt->count()) c.s = std::sqrt(face_areas(in.mesh).sum() / double(c.target_quads));
   const Eigen::VectorXd S = read_sizing_field(c, in.mesh, ctx);
   c.options.sigma = c.sigma >= 0 ? c.sigma : c.s / 2;
-  const NormalFilterResult r = filter_normals(in.mesh, c.options, ctx.progress());
+  NormalFilterStats r;
+  const Eigen::MatrixX3d normals = filter_normals(in.mesh, c.options, ctx.progress(), &r);
 
-  const formats::StageFile file = formats::normals_stage_file(in.mesh, r.normals, S);
+  const formats::StageFile file = formats::normals_stage_file(in.mesh, normals, S);
   nlohmann::json side = formats::new_sidecar(formats::kNormalsSchema.text(), ctx.tool(), ctx.argv(), normals_parameters(c));
   formats::add_input(side, c.input);
   if (!c.sizing.empty()) formats::add_input(side, c.sizing);

@@ -81,8 +81,8 @@ void fill_fallbacks(const TriMesh& mesh, const Eigen::MatrixX3d& N, const Eigen:
 
 }  // namespace
 
-NormalFilterResult filter_normals(const TriMesh& mesh, const NormalFilterOptions& options,
-                                  const Progress& progress) {
+Eigen::MatrixX3d filter_normals(const TriMesh& mesh, const NormalFilterOptions& options,
+                                const Progress& progress, NormalFilterStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   validate(mesh, options);
   const int nf = static_cast<int>(mesh.n_faces());
@@ -94,8 +94,8 @@ NormalFilterResult filter_normals(const TriMesh& mesh, const NormalFilterOptions
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::max(1, std::min(threads, (nf + 127) / 128));
 
-  NormalFilterResult res;
-  res.threads = 1;
+  NormalFilterStats st;
+  st.threads = 1;
   Eigen::MatrixX3d S;
   const bool any_filter = sigma.maxCoeff() > 0;
   if (!any_filter) {
@@ -107,52 +107,53 @@ NormalFilterResult filter_normals(const TriMesh& mesh, const NormalFilterOptions
                                               options.cluster_radius, threads, progress)
             : detail::exact_gaussian_sums(mesh, N, sigma, options.radius_factor, threads, progress);
     S = g.sums;
-    res.mean_ball_faces = g.mean_ball_faces;
-    res.mean_cluster_faces = g.mean_cluster_faces;
-    res.exact_ball_faces = static_cast<int>(g.exact_faces);
-    res.threads = threads;
+    st.mean_ball_faces = g.mean_ball_faces;
+    st.mean_cluster_faces = g.mean_cluster_faces;
+    st.exact_ball_faces = static_cast<int>(g.exact_faces);
+    st.threads = threads;
   } else {
     S = detail::diffuse_face_field(mesh, N, A, sigma, options.diffusion_steps,
                                    options.diffusion_solver == NormalFilterOptions::Solver::Direct,
                                    threads, progress);
-    res.threads = options.diffusion_solver == NormalFilterOptions::Solver::Direct
+    st.threads = options.diffusion_solver == NormalFilterOptions::Solver::Direct
                       ? 1 : threads;
   }
 
-  res.normals.resize(nf, 3);
+  Eigen::MatrixX3d normals(nf, 3);
   std::vector<int> fallback;
   for (int f = 0; f < nf; ++f) {
     const bool degenerate = is_zero(N.row(f));
-    res.degenerate_faces += degenerate;
+    st.degenerate_faces += degenerate;
     if (sigma[f] == 0 && !degenerate) {
-      res.normals.row(f) = N.row(f);  // bitwise the input normal
+      normals.row(f) = N.row(f);  // bitwise the input normal
       continue;
     }
     const double len = S.row(f).norm();
     if (len > 1e-300 && std::isfinite(len)) {
-      res.normals.row(f) = S.row(f) / len;
+      normals.row(f) = S.row(f) / len;
     } else {
       fallback.push_back(f);
-      res.normals.row(f) = Eigen::RowVector3d(0, 0, 1);
+      normals.row(f) = Eigen::RowVector3d(0, 0, 1);
     }
   }
-  fill_fallbacks(mesh, N, A, fallback, res.normals);
-  res.fallback_faces = static_cast<int>(fallback.size());
+  fill_fallbacks(mesh, N, A, fallback, normals);
+  st.fallback_faces = static_cast<int>(fallback.size());
 
   double sum_angle = 0;
   int counted = 0;
   for (int f = 0; f < nf; ++f) {
     if (is_zero(N.row(f))) continue;
-    const double c = N.row(f).dot(res.normals.row(f));
-    res.flipped_faces += c < 0;
-    const double ang = angle_deg(N.row(f), res.normals.row(f));
+    const double c = N.row(f).dot(normals.row(f));
+    st.flipped_faces += c < 0;
+    const double ang = angle_deg(N.row(f), normals.row(f));
     sum_angle += ang;
-    res.max_angle_deg = std::max(res.max_angle_deg, ang);
+    st.max_angle_deg = std::max(st.max_angle_deg, ang);
     ++counted;
   }
-  res.mean_angle_deg = counted ? sum_angle / counted : 0.0;
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return res;
+  st.mean_angle_deg = counted ? sum_angle / counted : 0.0;
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (stats) *stats = st;
+  return normals;
 }
 
 Eigen::Vector3d normal_angle_stats_deg(const Eigen::MatrixX3d& A, const Eigen::MatrixX3d& B) {

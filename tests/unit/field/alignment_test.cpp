@@ -81,7 +81,7 @@ TEST(PrincipalCurvature, NoisyCylinderNeedsTheSigmaNeighbourhood) {
   NormalFilterOptions o;
   o.sigma = 0.25;
   o.threads = 1;
-  const Eigen::MatrixX3d N = filter_normals(mesh, o).normals;
+  const Eigen::MatrixX3d N = filter_normals(mesh, o);
   auto aligned_fraction = [&](const PrincipalCurvature& pc) {
     int good = 0, total = 0;
     for (int f = 0; f < pc.direction.rows(); ++f) {

@@ -28,7 +28,7 @@ Eigen::MatrixX3d filtered(const TriMesh& mesh, double sigma, bool diffusion = fa
     o.method = NormalFilterOptions::Method::Diffusion;
     o.diffusion_steps = 4;
   }
-  return filter_normals(mesh, o).normals;
+  return filter_normals(mesh, o);
 }
 
 std::string describe(const FieldStats& s) {

@@ -19,6 +19,16 @@ namespace {
 
 using Method = NormalFilterOptions::Method;
 
+// The normals and the figures of one run, for assertions on both.
+struct Filtered : NormalFilterStats {
+  Eigen::MatrixX3d normals;
+};
+Filtered filtered(const TriMesh& mesh, const NormalFilterOptions& o) {
+  Filtered r;
+  r.normals = filter_normals(mesh, o, {}, &r);
+  return r;
+}
+
 double deg(double rad) { return rad * 180.0 / M_PI; }
 double angle_deg(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b) {
   return deg(std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)));
@@ -49,7 +59,7 @@ TEST(FilterNormals, PlaneKeepsItsNormal) {
     NormalFilterOptions o;
     o.sigma = 0.1;
     o.method = m;
-    const auto r = filter_normals(mesh, o);
+    const auto r = filtered(mesh, o);
     expect_unit(r.normals, "plane");
     for (int f = 0; f < r.normals.rows(); ++f)
       EXPECT_NEAR((r.normals.row(f) - Eigen::RowVector3d(0, 0, 1)).norm(), 0.0, 1e-12)
@@ -67,7 +77,7 @@ TEST(FilterNormals, SphereStaysRadial) {
   for (double sigma : {0.05, 0.1, 0.2}) {  // up to a fifth of the radius
     NormalFilterOptions o;
     o.sigma = sigma;
-    const auto r = filter_normals(mesh, o);
+    const auto r = filtered(mesh, o);
     expect_unit(r.normals, "sphere");
     // The input face normals of icosphere(3) already deviate from radial by 0.35 degrees on average
     // (faces are not equilateral); filtering must not add to that.
@@ -87,7 +97,7 @@ TEST(FilterNormals, NoisySphereDeviationFallsWithSigma) {
   for (double sigma : {0.0, 0.03, 0.06, 0.12, 0.2}) {
     NormalFilterOptions o;
     o.sigma = sigma;
-    const auto r = filter_normals(mesh, o);
+    const auto r = filtered(mesh, o);
     const double mean = radial_deviation(mesh, r.normals).first;
     EXPECT_LT(mean, previous) << "noisy icosphere(4), sigma " << sigma;
     previous = mean;
@@ -102,7 +112,7 @@ TEST(FilterNormals, SigmaZeroIsTheInputExactly) {
   for (Method m : {Method::Gaussian, Method::Diffusion}) {
     NormalFilterOptions o;
     o.method = m;
-    const auto r = filter_normals(mesh, o);
+    const auto r = filtered(mesh, o);
     for (int f = 0; f < N.rows(); ++f)
       for (int k = 0; k < 3; ++k)
         ASSERT_EQ(r.normals(f, k), N(f, k)) << "sigma 0, face " << f;
@@ -124,7 +134,7 @@ TEST(FilterNormals, ThinFoldFlips) {
   ASSERT_GT(backwards, 0);
   NormalFilterOptions o;
   o.sigma = 0.4 / 2;
-  const auto big = filter_normals(mesh, o);
+  const auto big = filtered(mesh, o);
   expect_unit(big.normals, "fold");
   int flipped_fold = 0;
   for (int f = 0; f < N.rows(); ++f) {
@@ -139,7 +149,7 @@ TEST(FilterNormals, ThinFoldFlips) {
   EXPECT_EQ(big.flipped_faces, flipped_fold);
   EXPECT_GT(big.flipped_faces, backwards / 2);
   o.sigma = 0.02 / 2;  // s = 0.02 << w: the fold's middle keeps its own orientation
-  const auto small = filter_normals(mesh, o);
+  const auto small = filtered(mesh, o);
   int middle_flipped = 0;
   for (int f = 0; f < N.rows(); ++f) {
     const double u = strip.face_u[f];
@@ -172,7 +182,7 @@ CreaseProfile crease_profile(double d, double sigma) {
       o.face_sigma[f] = sigma;
       row.push_back(f);
     }
-  const auto r = filter_normals(mesh, o);
+  const auto r = filtered(mesh, o);
   // Turning angle of n̂ in the xz plane along the arclength u, and its rate.
   std::sort(row.begin(), row.end(),
             [&](int x, int y) { return strip.face_u[x] < strip.face_u[y]; });
@@ -216,14 +226,14 @@ double max_angle_between(const Eigen::MatrixX3d& a, const Eigen::MatrixX3d& b, d
 
 // Filter twice with the same options: one geodesic ball per face, then shared charts.
 struct ExactAndCharts {
-  NormalFilterResult exact, charts;
+  Filtered exact, charts;
 };
 ExactAndCharts exact_and_charts(const TriMesh& mesh, NormalFilterOptions o) {
   ExactAndCharts r;
   o.cluster_radius = 0;
-  r.exact = filter_normals(mesh, o);
+  r.exact = filtered(mesh, o);
   o.cluster_radius = 1.0;
-  r.charts = filter_normals(mesh, o);
+  r.charts = filtered(mesh, o);
   return r;
 }
 
@@ -322,32 +332,34 @@ TEST(FilterNormals, ThreadCountDoesNotChangeTheResult) {
   NormalFilterOptions o;
   o.sigma = 0.08;
   o.threads = 1;
-  const auto one = filter_normals(mesh, o);
+  const auto one = filtered(mesh, o);
   o.threads = 2;
-  const auto two = filter_normals(mesh, o);
+  const auto two = filtered(mesh, o);
   o.threads = 3;
-  const auto three = filter_normals(mesh, o);
+  const auto three = filtered(mesh, o);
   EXPECT_EQ(two.threads, 2);
   expect_bitwise_equal(one.normals, two.normals, "threads 1 vs 2");
   expect_bitwise_equal(one.normals, three.normals, "threads 1 vs 3");
+  o.threads = 1;
+  expect_bitwise_equal(filter_normals(mesh, o), one.normals, "without stats");
   EXPECT_EQ(one.mean_ball_faces, two.mean_ball_faces);
   // Clustered charts on a mesh cut into several Morton ranges: the same clusters, the same sums.
   TriMesh large = test::make_icosphere(6, 1.0);
   test::displace_randomly(large, 0.005, 12);
   o.sigma = 0.04;
   o.threads = 1;
-  const auto c1 = filter_normals(large, o);
+  const auto c1 = filtered(large, o);
   o.threads = 2;
-  const auto c2 = filter_normals(large, o);
+  const auto c2 = filtered(large, o);
   EXPECT_GT(c1.mean_cluster_faces, 10);
   expect_bitwise_equal(c1.normals, c2.normals, "clustered, threads 1 vs 2");
   // The diffusion solver's sums run over fixed row blocks: also bitwise identical.
   TriMesh big = test::make_icosphere(6, 1.0);  // 81920 faces: several CG blocks
   o.method = Method::Diffusion;
   o.threads = 1;
-  const auto d1 = filter_normals(big, o);
+  const auto d1 = filtered(big, o);
   o.threads = 2;
-  const auto d2 = filter_normals(big, o);
+  const auto d2 = filtered(big, o);
   expect_bitwise_equal(d1.normals, d2.normals, "diffusion, threads 1 vs 2");
 }
 
@@ -357,9 +369,9 @@ TEST(FilterNormals, DiffusionAgreesWithGaussianOnSmoothMesh) {
   const TriMesh mesh = test::make_torus(1.0, 0.4, 96, 40);
   NormalFilterOptions o;
   o.sigma = 0.08;
-  const auto g = filter_normals(mesh, o);
+  const auto g = filtered(mesh, o);
   o.method = Method::Diffusion;
-  const auto d = filter_normals(mesh, o);
+  const auto d = filtered(mesh, o);
   expect_unit(d.normals, "torus diffusion");
   const Eigen::Vector3d st = normal_angle_stats_deg(g.normals, d.normals);
   std::printf("[ info ] torus sigma 0.08: gaussian vs diffusion mean %.3f, 95%% %.3f, max %.3f deg\n",
@@ -368,11 +380,11 @@ TEST(FilterNormals, DiffusionAgreesWithGaussianOnSmoothMesh) {
   EXPECT_LT(st[1], 2.0);
   // The direct (Cholesky) and iterative (CG) solvers give the same field.
   o.diffusion_solver = NormalFilterOptions::Solver::Direct;
-  const auto direct = filter_normals(mesh, o);
+  const auto direct = filtered(mesh, o);
   EXPECT_LT(normal_angle_stats_deg(direct.normals, d.normals)[1], 1e-2) << "CG vs Cholesky";
   o.diffusion_solver = NormalFilterOptions::Solver::Iterative;
   o.diffusion_steps = 4;
-  const auto d4 = filter_normals(mesh, o);
+  const auto d4 = filtered(mesh, o);
   const Eigen::Vector3d st4 = normal_angle_stats_deg(g.normals, d4.normals);
   std::printf("[ info ] torus sigma 0.08, 4 steps: mean %.3f, max %.3f deg\n", st4[0], st4[1]);
   EXPECT_LT(st4[0], 1.0);
@@ -395,7 +407,7 @@ TEST(FilterNormals, DegenerateFacesGetTheirNeighbourhood) {
       NormalFilterOptions o;
       o.sigma = sigma;
       o.method = m;
-      const auto r = filter_normals(mesh, o);
+      const auto r = filtered(mesh, o);
       expect_unit(r.normals, "degenerate");
       EXPECT_EQ(r.degenerate_faces, 1);
       EXPECT_GT(r.normals(degenerate, 2), 0.9)
@@ -408,7 +420,7 @@ TEST(FilterNormals, DegenerateFacesGetTheirNeighbourhood) {
                  0.5 * (fine.point(VertexHandle(fid(20, 20))) + fine.point(VertexHandle(fid(21, 21)))));
   NormalFilterOptions o;
   o.sigma = 0.1;
-  const auto r = filter_normals(fine, o);
+  const auto r = filtered(fine, o);
   EXPECT_GT(r.mean_cluster_faces, 10) << "charts were used";
   EXPECT_EQ(r.degenerate_faces, 1);
   expect_unit(r.normals, "degenerate, clustered");
@@ -423,10 +435,10 @@ TEST(FilterNormals, PerFaceSigmaOverridesSigma) {
   o.sigma = 0.5;  // ignored
   o.face_sigma = Eigen::VectorXd::Constant(mesh.n_faces(), 0.1);
   for (int f = 0; f < o.face_sigma.size(); f += 2) o.face_sigma[f] = 0;
-  const auto r = filter_normals(mesh, o);
+  const auto r = filtered(mesh, o);
   NormalFilterOptions u;
   u.sigma = 0.1;
-  const auto uniform = filter_normals(mesh, u);
+  const auto uniform = filtered(mesh, u);
   for (int f = 0; f < N.rows(); ++f) {
     if (f % 2 == 0) {
       ASSERT_EQ(r.normals.row(f), N.row(f)) << "face " << f << " with sigma 0";

@@ -173,7 +173,7 @@ TEST(MapValidity, SphereMapHasTheEulerCharacteristicAndNoBranchPoint) {
   no.sigma = s / 2;
   FieldOptions fo;
   fo.sigma = s / 2;
-  const CrossField field = compute_cross_field(mesh, filter_normals(mesh, no).normals, fo);
+  const CrossField field = compute_cross_field(mesh, filter_normals(mesh, no), fo);
   ParamOptions o;
   o.edge_length = s;
   ParamStats st;

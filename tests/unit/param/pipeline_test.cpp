@@ -25,11 +25,11 @@ struct PipelineRun {
 PipelineRun pipeline(const TriMesh& mesh, double s, double sigma) {
   NormalFilterOptions no;
   no.sigma = sigma;
-  const NormalFilterResult normals = filter_normals(mesh, no);
+  const Eigen::MatrixX3d normals = filter_normals(mesh, no);
   FieldOptions fo;
   fo.sigma = sigma;
   PipelineRun r;
-  r.field = compute_cross_field(mesh, normals.normals, fo);
+  r.field = compute_cross_field(mesh, normals, fo);
   ParamOptions po;
   po.edge_length = s;
   r.param = compute_parametrization(mesh, r.field, po, {}, &r.stats);

@@ -31,7 +31,7 @@ PipelineRun run_pipeline(const TriMesh& mesh, double s, double sigma, bool diffu
     no.method = NormalFilterOptions::Method::Diffusion;
     no.diffusion_steps = 4;
   }
-  const Eigen::MatrixX3d normals = sigma > 0 ? filter_normals(mesh, no).normals : face_normals(mesh);
+  const Eigen::MatrixX3d normals = sigma > 0 ? filter_normals(mesh, no) : face_normals(mesh);
   PipelineRun r;
   FieldOptions fo;
   fo.sigma = sigma;

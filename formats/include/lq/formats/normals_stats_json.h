@@ -16,6 +16,6 @@ nlohmann::json read_report_json(const ReadReport& report);
 
 //! \brief The whole `stats` object of the normals sidecar.
 //! \param[in] bbox_diagonal of the input mesh, model units.
-nlohmann::json normals_stats_json(const InputMesh& input, double bbox_diagonal, const NormalFilterResult& result);
+nlohmann::json normals_stats_json(const InputMesh& input, double bbox_diagonal, const NormalFilterStats& stats);
 
 }  // namespace lq::formats

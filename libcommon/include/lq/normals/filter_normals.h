@@ -98,9 +98,8 @@ struct NormalFilterOptions {
   int threads = 0;
 };
 
-//! \brief Filtered normals and the figures lq-normals puts into its sidecar.
-struct NormalFilterResult {
-  Eigen::MatrixX3d normals;    //!< #F by 3 unit filtered normals n̂
+//! \brief Figures of a run (lq-normals' sidecar "stats").
+struct NormalFilterStats {
   int flipped_faces = 0;       //!< faces with N(f)·n̂(f) < 0 (fold-overs, paper Fig. 5/8)
   double mean_angle_deg = 0;   //!< mean angle between N(f) and n̂(f), degrees, non-degenerate faces
   double max_angle_deg = 0;    //!< max of the same
@@ -121,13 +120,14 @@ struct NormalFilterResult {
 //!            "assembling" or "factorizing", then "diffusing normals" (diffusion), from the calling
 //!            thread only, about
 //!            every 1% of the work; returning false cancels.
-//! \return the normals and statistics.
+//! \param[out] stats optional figures of the run.
+//! \return #F by 3 unit filtered normals n̂ (conventions above).
 //! \throw InputError for an empty mesh, a negative or non-finite σ (or face_sigma entry), a
 //!        face_sigma of the wrong size, radius_factor <= 0, diffusion_steps < 1 or threads < 0.
 //! \throw SolverError if the diffusion factorization fails.
 //! \throw Cancelled if progress returned false (no result).
-NormalFilterResult filter_normals(const TriMesh& mesh, const NormalFilterOptions& options,
-                                  const Progress& progress = {});
+Eigen::MatrixX3d filter_normals(const TriMesh& mesh, const NormalFilterOptions& options,
+                                const Progress& progress = {}, NormalFilterStats* stats = nullptr);
 
 //! \brief Angle statistics between two unit normal fields of the same mesh (e.g. Gaussian versus
 //!        diffusion), in degrees: {mean, max, 95th percentile}.
