@@ -6,6 +6,7 @@
 #include "data_lines.h"
 #include "lq/formats/ply_data.h"
 #include "lq/formats/stage_io.h"
+#include "lq/formats/stage_properties.h"
 #include "lq/util/errors.h"
 
 namespace lq::formats {
@@ -39,7 +40,8 @@ Eigen::VectorXd read_sizing(const std::string& path, const TriMesh& mesh) {
     const PlyData ply = parse_ply(bytes, path);
     for (const char* element : {"face", "vertex"})
       if (const PlyElement* e = ply.find(element))
-        for (const char* name : {"lq_sizing", "sizing", "quality", "value"})
+        for (const std::string& name : {property::sizing, std::string("sizing"), std::string("quality"),
+                                        std::string("value")})
           if (const PlyProperty* p = e->find(name); p && !p->is_list)
             return per_face(p->values.col(0), mesh, std::string(element));
     throw InputError("no face or vertex property lq_sizing, sizing, quality or value");
