@@ -1,7 +1,10 @@
 // lq-field: the scale-aware cross field with integer period jumps (paper §4). Reads
 // NAME.normals.ply, writes NAME.field.ply (+ crosses, period jumps, singularity indices) and .json.
 #include <cmath>
+#include <initializer_list>
+#include <map>
 
+#include "cli/option_names.h"
 #include "cli/run_tool.h"
 #include "lq/field/compute_cross_field.h"
 #include "lq/formats/atomic_file.h"
@@ -32,11 +35,26 @@ std::vector<std::string> field_problems(const lq::FieldStats& st) {
   return out;
 }
 
+// The words of the enum options, as the sidecar writes them.
+template <class Enum>
+std::map<std::string, Enum> words_of(std::initializer_list<Enum> values) {
+  std::map<std::string, Enum> names;
+  for (Enum v : values) names[lq::to_string(v)] = v;
+  return names;
+}
+const std::map<std::string, lq::FieldWeights> kWeightNames = words_of({lq::FieldWeights::Uniform, lq::FieldWeights::Cotan});
+const std::map<std::string, lq::FieldSolver> kSolverNames = words_of({lq::FieldSolver::Miq, lq::FieldSolver::Smoothest});
+const std::map<std::string, lq::FieldAlignment> kAlignmentNames =
+    words_of({lq::FieldAlignment::None, lq::FieldAlignment::Curvature, lq::FieldAlignment::Features,
+              lq::FieldAlignment::Both});
+
 // The command line: the options bound to FieldOptions and the choices kept as given.
 struct FieldCli {
-  std::string input, output, weights = "uniform", alignment = "none", solver = "miq", features;
+  std::string input, output, features;
   // Each option is bound to its FieldOptions member, so the default --help shows is the struct's.
   lq::FieldOptions options;
+  // --alignment as given (a feature edge file turns none into features; the sidecar keeps the word given).
+  lq::FieldAlignment alignment_given = lq::FieldAlignment::None;
   double sigma = -1;
   bool ascii = false, strict = false, no_boundary = false;
 };
@@ -46,12 +64,10 @@ void add_options(CLI::App& app, FieldCli& c) {
   lq::FieldOptions& options = c.options;
   app.add_option("input", c.input, "Normals stage file NAME.normals.ply (from lq-normals)")->required();
   app.add_option("-o,--output", c.output, "Output stage file, e.g. NAME.field.ply")->required();
-  app.add_option("--weights", c.weights, "Smoothness weights: uniform (default, as in the paper) or cotan "
-                                       "(projected dual cotangent weights, §4.2)")
-      ->check(CLI::IsMember({"uniform", "cotan"}));
-  app.add_option("--alignment", c.alignment,
-                 "Alignment constraints (§4.3): none (default; boundaries still align), curvature, features or both")
-      ->check(CLI::IsMember({"none", "curvature", "features", "both"}));
+  cli::add_enum_option(app, "--weights", options.weights, kWeightNames,
+                       "Smoothness weights: uniform (as in the paper) or cotan (projected dual cotangent weights, §4.2)");
+  cli::add_enum_option(app, "--alignment", a.mode, kAlignmentNames,
+                       "Alignment constraints (§4.3): none (boundaries still align), curvature, features or both");
   app.add_option("--feature-angle", a.feature_angle_deg, "Sharp feature edges: dihedral angle above this, degrees")
       ->capture_default_str();
   app.add_option("--feature-edges", c.features,
@@ -76,9 +92,9 @@ void add_options(CLI::App& app, FieldCli& c) {
                  "sidecar); 0 = off")
       ->capture_default_str()->check(cli::non_negative());
   app.add_flag("--no-boundary-alignment", c.no_boundary, "Do not align the crosses of boundary faces to the boundary");
-  app.add_option("--solver", c.solver, "miq (default: mixed-integer, greedy rounding, the paper's) or smoothest "
-                                     "(globally smoothest field, Knöppel et al. 2013, jumps by rounding; faster)")
-      ->check(CLI::IsMember({"miq", "smoothest"}));
+  cli::add_enum_option(app, "--solver", options.solver, kSolverNames,
+                       "miq (mixed-integer, greedy rounding, the paper's) or smoothest "
+                       "(globally smoothest field, Knöppel et al. 2013, jumps by rounding; faster)");
   app.add_option("--round-per-step", options.rounding.variables_per_step, "MIQ: period jumps rounded per greedy step")
       ->capture_default_str();
   app.add_option("--multiple-rounding", options.rounding.multiple_rounding_threshold,
@@ -108,14 +124,9 @@ void resolve_options(FieldCli& c, const nlohmann::json& up, lq::cli::ToolContext
   FieldOptions& options = c.options;
   AlignmentOptions& a = options.alignment;
   if (c.sigma < 0) c.sigma = up.value("sigma", 0.0);
-  options.weights = c.weights == "cotan" ? FieldWeights::Cotan : FieldWeights::Uniform;
-  options.solver = c.solver == "smoothest" ? FieldSolver::Smoothest : FieldSolver::Miq;
   options.sigma = c.sigma;
   options.edge_length = up.value("target_edge_length", 0.0);
-  a.mode = c.alignment == "curvature" ? FieldAlignment::Curvature
-           : c.alignment == "features" ? FieldAlignment::Features
-           : c.alignment == "both"     ? FieldAlignment::Both
-                                       : FieldAlignment::None;
+  c.alignment_given = a.mode;
   a.boundary = !c.no_boundary;
   if (!c.features.empty()) {
     const cli::CurrentFile reading(ctx, c.features);
@@ -129,11 +140,12 @@ nlohmann::json field_parameters(const FieldCli& c, const nlohmann::json& up) {
   const lq::AlignmentOptions& a = c.options.alignment;
   const lq::FieldOptions& options = c.options;
   nlohmann::json params = up;
-  params["field"] = {{"weights", c.weights}, {"alignment", c.alignment}, {"feature_angle_deg", a.feature_angle_deg},
+  params["field"] = {{"weights", to_string(options.weights)}, {"alignment", to_string(c.alignment_given)},
+                     {"feature_angle_deg", a.feature_angle_deg},
                      {"feature_edges", c.features}, {"anisotropy", a.anisotropy_threshold},
                      {"min_curvature", a.min_curvature}, {"curvature_radius", a.curvature_radius},
                      {"curvature_yield_deg", a.curvature_yield_deg},
-                     {"boundary_alignment", !c.no_boundary}, {"solver", c.solver},
+                     {"boundary_alignment", !c.no_boundary}, {"solver", to_string(options.solver)},
                      {"round_per_step", options.rounding.variables_per_step},
                      {"multiple_rounding", options.rounding.multiple_rounding_threshold}, {"sigma", c.sigma},
                      {"boundary_sigma", options.boundary_sigma}, {"cone_spacing", options.cone_spacing},
