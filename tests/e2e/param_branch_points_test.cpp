@@ -6,24 +6,18 @@
 #include <nlohmann/json.hpp>
 
 #include "e2e_support.h"
-#include "test_meshes.h"
-
-using lq::test::run_command;
-using lq::test::tool_path;
 
 namespace {
 
 TEST(LqParam, SidecarCountsBranchPointsAndTheFlagNeverWritesMoreInvalidElements) {
-  const std::string dir = lq::test::temp_dir("param-branch-points");
-  const std::string stem = dir + "/bumpy";
-  auto r = lq::test::field_stage(lq::test::test_data("bumpy_small_2k.off"), stem, "--relative-edge-length 0.05");
+  const lq::test::DemoFieldStage demo = lq::test::demo_field_stage("param-branch-points");
+  ASSERT_EQ(demo.run.exit_code, 0) << demo.run.err;
+  const std::string& stem = demo.stem;
+  auto r = lq::test::param_stage(stem, "plain");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string param = tool_path("lq-param") + " -q " + stem + ".field.ply -o ";
-  r = run_command(param + stem + ".plain.param.ply");
+  r = lq::test::param_stage(stem, "norepair", "--no-repair");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_command(param + stem + ".norepair.param.ply --no-repair");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_command(param + stem + ".param.ply --branch-points-invalid");
+  r = lq::test::param_stage(stem, "", "--branch-points-invalid");
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   const nlohmann::json plain = lq::test::read_json(stem + ".plain.param.json");

@@ -14,14 +14,12 @@ using lq::test::tool_path;
 namespace {
 
 TEST(LqParam, FoldAwareRoundingIsOffByDefaultAndGivesAValidMapWhenAsked) {
-  const std::string dir = lq::test::temp_dir("param-fold-rounding");
-  const std::string stem = dir + "/bumpy";
-  auto r = lq::test::field_stage(lq::test::test_data("bumpy_small_2k.off"), stem, "--relative-edge-length 0.05");
+  const lq::test::DemoFieldStage demo = lq::test::demo_field_stage("param-fold-rounding");
+  ASSERT_EQ(demo.run.exit_code, 0) << demo.run.err;
+  const std::string& stem = demo.stem;
+  auto r = lq::test::param_stage(stem, "plain");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string param = tool_path("lq-param") + " -q " + stem + ".field.ply -o ";
-  r = run_command(param + stem + ".plain.param.ply");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_command(param + stem + ".param.ply --separate-cones --fold-aware-rounding");
+  r = lq::test::param_stage(stem, "", "--separate-cones --fold-aware-rounding");
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   const nlohmann::json plain = lq::test::read_json(stem + ".plain.param.json");

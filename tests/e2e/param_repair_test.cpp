@@ -16,13 +16,12 @@ using lq::test::tool_path;
 namespace {
 
 TEST(LqParam, RepairIsOnByDefaultNeverWorseAndNoRepairSwitchesItOff) {
-  const std::string dir = lq::test::temp_dir("param-repair");
-  const std::string stem = dir + "/bumpy";
-  auto r = lq::test::field_stage(lq::test::test_data("bumpy_small_2k.off"), stem, "--relative-edge-length 0.05");
+  const lq::test::DemoFieldStage demo = lq::test::demo_field_stage("param-repair");
+  ASSERT_EQ(demo.run.exit_code, 0) << demo.run.err;
+  const std::string& stem = demo.stem;
+  auto r = lq::test::param_stage(stem, "plain", "--no-repair");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_command(tool_path("lq-param") + " -q " + stem + ".field.ply -o " + stem + ".plain.param.ply --no-repair");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_command(tool_path("lq-param") + " -q " + stem + ".field.ply -o " + stem + ".param.ply");
+  r = lq::test::param_stage(stem, "");
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   const nlohmann::json plain = lq::test::read_json(stem + ".plain.param.json");

@@ -56,4 +56,16 @@ CommandResult field_stage(const std::string& input, const std::string& stem, con
   return run_command(tool_path("lq-field") + " -q " + stem + ".normals.ply -o " + stem + ".field.ply");
 }
 
+DemoFieldStage demo_field_stage(const std::string& tag) {
+  DemoFieldStage demo;
+  demo.stem = temp_dir(tag) + "/bumpy";
+  demo.run = field_stage(test_data("bumpy_small_2k.off"), demo.stem, "--relative-edge-length 0.05");
+  return demo;
+}
+
+CommandResult param_stage(const std::string& stem, const std::string& variant, const std::string& flags) {
+  const std::string output = stem + (variant.empty() ? "" : "." + variant) + ".param.ply";
+  return run_command(tool_path("lq-param") + " -q " + stem + ".field.ply -o " + output + " " + flags);
+}
+
 }  // namespace lq::test

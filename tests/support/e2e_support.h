@@ -26,5 +26,15 @@ std::string file_text(const std::string& path);
 //! \brief Run lq-normals (with `normals_flags`) and lq-field on `input`, writing STEM.normals.ply
 //! and STEM.field.ply with their sidecars. \return the first failing run, else lq-field's.
 CommandResult field_stage(const std::string& input, const std::string& stem, const std::string& normals_flags);
+//! \brief The field stage of the bundled demo mesh (bumpy_small_2k.off) at s = 5% of its diagonal,
+//! in a fresh temp_dir(tag): `stem` is "<dir>/bumpy", `run` field_stage's result.
+struct DemoFieldStage {
+  std::string stem;
+  CommandResult run;
+};
+DemoFieldStage demo_field_stage(const std::string& tag);
+//! \brief Run lq-param -q with `flags` on STEM.field.ply, writing STEM.<variant>.param.ply (or
+//! STEM.param.ply when `variant` is empty) and its sidecar.
+CommandResult param_stage(const std::string& stem, const std::string& variant, const std::string& flags = "");
 
 }  // namespace lq::test
