@@ -41,6 +41,49 @@ void field_energy(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen
   }
 }
 
+// The relaxed optimum (jumps continuous) in closed form: every free jump can zero its edge's
+// term, so the minimum takes every tree edge's term to zero too, i.e. the angles are the fixed
+// faces' transported along the dual spanning forest (p = 0 on its edges), and each free jump is
+// the one its two angles imply. Only the terms between two fixed faces are left, constants.
+Eigen::VectorXd relaxed_by_transport(const TriMesh& mesh, const Eigen::VectorXd& kappa,
+                                     const DualSpanningForest& forest, const std::vector<char>& fixed,
+                                     const Eigen::VectorXd& theta0, const std::vector<int>& theta_var,
+                                     const std::vector<int>& jump_var, int n) {
+  const int nf = static_cast<int>(mesh.n_faces());
+  Eigen::VectorXd theta = theta0;
+  std::vector<char> reached(nf, 0);
+  std::vector<int> stack;
+  for (int f = 0; f < nf; ++f)
+    if (fixed[f]) {
+      reached[f] = 1;
+      stack.push_back(f);
+    }
+  while (!stack.empty()) {
+    const FaceHandle f = mesh.face_handle(stack.back());
+    stack.pop_back();
+    for (auto h : mesh.fh_range(f)) {
+      const EdgeHandle e = mesh.edge_handle(h);
+      const FaceHandle g = mesh.opposite_face_handle(h);
+      if (!forest.tree_edge[e.idx()] || !g.is_valid() || reached[g.idx()]) continue;
+      // The term theta_i + kappa - theta_j, i the face of halfedge 0, vanishes.
+      const bool f_is_i = mesh.face_handle(mesh.halfedge_handle(e, 0)) == f;
+      theta[g.idx()] = f_is_i ? theta[f.idx()] + kappa[e.idx()] : theta[f.idx()] - kappa[e.idx()];
+      reached[g.idx()] = 1;
+      stack.push_back(g.idx());
+    }
+  }
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (int f = 0; f < nf; ++f)
+    if (theta_var[f] >= 0) x[theta_var[f]] = theta[f];
+  for (auto e : mesh.edges()) {
+    if (jump_var[e.idx()] < 0) continue;
+    const int i = mesh.face_handle(mesh.halfedge_handle(e, 0)).idx();
+    const int j = mesh.face_handle(mesh.halfedge_handle(e, 1)).idx();
+    x[jump_var[e.idx()]] = (theta[j] - theta[i] - kappa[e.idx()]) / (M_PI / 2);
+  }
+  return x;
+}
+
 }  // namespace
 
 void reduce_free_angles(const TriMesh& mesh, const std::vector<char>& movable,
@@ -111,6 +154,7 @@ MiqFieldResult miq_field(const TriMesh& mesh, const Eigen::VectorXd& kappa,
     problem.C.resize(0, n);
     problem.d.resize(0);
     problem.integer_variables = integers;
+    problem.relaxed = relaxed_by_transport(mesh, kappa, forest, fixed, theta0, theta_var, jump_var, n);
     out.solver = solve_mixed_integer(problem, options, progress);
     const Eigen::VectorXd& x = out.solver.x;
     for (int f = 0; f < nf; ++f)

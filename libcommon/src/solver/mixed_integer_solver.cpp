@@ -4,10 +4,13 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <queue>
 #include <string>
 #include <tuple>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "lq/solver/constraint_elimination.h"
@@ -40,6 +43,8 @@ void validate(const MixedIntegerProblem& p) {
                      " columns, H has " + std::to_string(n));
   if (p.d.size() != p.C.rows()) throw InputError("mixed-integer problem: d has the wrong size");
   if (!p.g.allFinite()) throw InputError("mixed-integer problem: g is not finite");
+  if (p.relaxed.size() != 0 && p.relaxed.size() != n)
+    throw InputError("mixed-integer problem: the relaxed solution has the wrong size");
   for (int i : p.integer_variables)
     if (i < 0 || i >= n)
       throw InputError("mixed-integer problem: integer variable index " + std::to_string(i) +
@@ -203,6 +208,26 @@ struct RoundingState {
   int total = 0, left = 0, last_reported = 0;
   bool y_exact = true;  // y solves the pinned system exactly (no pending change)
 };
+
+// Takes the caller's relaxed optimum x as the start when it checks out: x = P y + q and the
+// reduced gradient A y - b of the free variables vanish to round-off.
+bool take_relaxed(const Eigen::VectorXd& x, const ReducedProblem& rp, RoundingState& s) {
+  if (!x.allFinite()) return false;
+  const int nr = s.reduced_size();
+  Eigen::VectorXd y(nr);
+  for (int j = 0; j < nr; ++j) y[j] = s.sys.fixed(j) ? 0.0 : x[rp.el.free_variables[j]];
+  const double x_scale = x.lpNorm<Eigen::Infinity>() + 1e-300;
+  if ((rp.el.P * y + rp.el.q - x).lpNorm<Eigen::Infinity>() > 1e-12 * x_scale) return false;
+  Eigen::VectorXd r = rp.b - rp.A * y;
+  for (int j = 0; j < nr; ++j)
+    if (s.sys.fixed(j)) r[j] = 0.0;
+  double a_max = 0;
+  for (int e = 0; e < rp.A.nonZeros(); ++e) a_max = std::max(a_max, std::abs(rp.A.valuePtr()[e]));
+  if (!(r.norm() <= 1e-12 * (rp.b.norm() + a_max * y.norm()) + 1e-300)) return false;
+  s.y = std::move(y);
+  s.y_exact = true;
+  return true;
+}
 
 // Every open integer at once to the check's choice for its relaxed value.
 void round_directly(RoundingState& s) {
@@ -380,11 +405,12 @@ double choose_with_folds(const detail::FoldGuard& folds, detail::RoundingGuard& 
 // solve the pinned system exactly.
 class DenseRounding {
  public:
-  explicit DenseRounding(RoundingState& s)
+  // sigma: the covariance block (A_p^{-1})_{R,R} of the open integers R = s.remaining.
+  DenseRounding(RoundingState& s, Eigen::MatrixXd sigma)
       : s_(s),
         remaining_(s.remaining),
         k_(static_cast<int>(s.remaining.size())),
-        dc_(s.sys.cholesky().inverse_block(s.remaining)),
+        dc_(std::move(sigma)),
         yr_(k_),
         done_(k_, 0),
         open_(k_),
@@ -512,11 +538,78 @@ class DenseRounding {
   std::vector<std::pair<int, double>> targets_;
 };
 
+// The final solve after the dense phase from the factorization the phase started with (see the
+// file comment of mixed_integer_solver.h): y0 solved the pinned system with the open integers R
+// free; once R is fixed too, a correction d of the free variables F solves A_FF d_F = r_F (the
+// residual) with d_R = 0, i.e. d = A_p^{-1} (r + E_R mu) with Sigma mu = -(A_p^{-1} r)_R.
+class FinalFromDenseFactor {
+ public:
+  FinalFromDenseFactor(const Eigen::MatrixXd& sigma, const Eigen::VectorXd& y0, const std::vector<int>& open)
+      : llt_(sigma), y0_(y0), open_(open) {}
+
+  // Whether the dense Cholesky of Sigma (k^3/3 operations) and a few solves cost less than a new
+  // sparse factorization.
+  static bool pays(int k, const SparseCholesky& chol) {
+    return static_cast<double>(k) * k * k / 3.0 <= chol.factorization_flops();
+  }
+
+  // Sets s.y to the exact optimum with every integer fixed; false (s.y untouched) when the
+  // refinement does not reach round-off.
+  bool apply(RoundingState& s) const {
+    if (llt_.info() != Eigen::Success) return false;
+    const SpMat& A = s.problem.A;
+    const Eigen::VectorXd& b = s.problem.b;
+    const int n = s.reduced_size();
+    Eigen::VectorXd y = y0_;
+    for (int j : open_) y[j] = s.y[j];
+    double a_max = 0;
+    for (int e = 0; e < A.nonZeros(); ++e) a_max = std::max(a_max, std::abs(A.valuePtr()[e]));
+    auto residual = [&](Eigen::VectorXd& r) {
+      r = b - A * y;
+      for (int j = 0; j < n; ++j)
+        if (s.sys.fixed(j)) r[j] = 0.0;
+      return r.norm();
+    };
+    Eigen::VectorXd r, e = Eigen::VectorXd::Zero(n), mu(open_.size());
+    double norm = residual(r), previous = std::numeric_limits<double>::infinity();
+    const SparseCholesky& chol = s.sys.cholesky();
+    auto scale = [&]() { return b.norm() + a_max * y.norm() + 1e-300; };
+    for (int it = 0; it < 6 && norm > 1e-15 * scale() && norm < 0.5 * previous; ++it) {
+      Eigen::VectorXd d = chol.solve(r);
+      for (size_t t = 0; t < open_.size(); ++t) mu[t] = -d[open_[t]];
+      mu = llt_.solve(mu);
+      for (size_t t = 0; t < open_.size(); ++t) e[open_[t]] = mu[t];
+      d += chol.solve(e);
+      for (int j = 0; j < n; ++j)
+        if (!s.sys.fixed(j)) y[j] += d[j];
+      previous = norm;
+      norm = residual(r);
+    }
+    if (!(norm <= 1e-12 * scale())) return false;
+    s.y = std::move(y);
+    return true;
+  }
+
+ private:
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd y0_;
+  std::vector<int> open_;
+};
+
 void round_densely(RoundingState& s) {
   if (!s.y_exact || s.sys.fixed_at_factorization() != s.sys.fixed_count()) s.solve_pinned();
-  DenseRounding dense(s);
+  Eigen::MatrixXd sigma = s.sys.cholesky().inverse_block(s.remaining);
+  std::optional<FinalFromDenseFactor> final_solve;
+  if (!s.sys.regularized() && FinalFromDenseFactor::pays(static_cast<int>(s.remaining.size()), s.sys.cholesky()))
+    final_solve.emplace(sigma, s.y, s.remaining);
+  const int factorizations = s.sys.cholesky().factorizations();
+  DenseRounding dense(s, std::move(sigma));
   dense.run();
   s.y_exact = false;
+  if (final_solve && s.sys.cholesky().factorizations() == factorizations && final_solve->apply(s)) {
+    s.y_exact = true;
+    s.res.final_solve_reused = true;
+  }
 }
 
 // The continuous variables' exact optimum with every integer fixed, and the checks' counts.
@@ -561,7 +654,8 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
   // 2. Relaxed solve.
   auto t1 = Clock::now();
   report(progress, 0.0, "relaxed solve");
-  s.solve_pinned();
+  res.relaxed_given = problem.relaxed.size() > 0 && take_relaxed(problem.relaxed, rp, s);
+  if (!res.relaxed_given) s.solve_pinned();
   res.relaxed_energy = 0.5 * s.y.dot(rp.A * s.y) - rp.b.dot(s.y) + rp.energy_constant;
   res.seconds_relaxed = seconds_since(t1);
 

@@ -209,6 +209,21 @@ struct SparseCholesky::Impl {
     return dmin / dmax;
   }
 
+  // Operations of one numeric factorization: the sum of the squared column counts of L.
+  double flops() const {
+#ifdef LQ_HAVE_CHOLMOD
+    if (factor) return common.fl;
+#endif
+    if (!ldlt) return 0;
+    const Eigen::SparseMatrix<double>& L = ldlt->raw_factor();
+    double sum = 0;
+    for (Eigen::Index c = 0; c < L.outerSize(); ++c) {
+      const double count = 1.0 + L.outerIndexPtr()[c + 1] - L.outerIndexPtr()[c];
+      sum += count * count;
+    }
+    return sum;
+  }
+
   // The walk of Eigen's unit LDL^T factor.
   FactorWalk eigen_walk() const {
     const int size = static_cast<int>(n);
@@ -272,6 +287,7 @@ bool SparseCholesky::factorize(const Eigen::SparseMatrix<double>& A_in) {
   else
 #endif
     ratio = m.factorize_eigen(A, new_pattern, analyses_);
+  if (new_pattern) factorization_flops_ = m.flops();
   if (!ratio) return false;
   pivot_ratio_ = *ratio;
   m.ok = pivot_ratio_ >= singular_pivot_ratio;

@@ -10,7 +10,8 @@
 //! The algorithm:
 //! 1. Elimination (constraint_elimination.h): x = P y + q; the reduced problem over y is
 //!    unconstrained, A = P^T H P, b = P^T (g - H q). Redundant rows are dropped and counted.
-//! 2. Relaxed solve: A y = b by sparse Cholesky (sparse_cholesky.h).
+//! 2. Relaxed solve: A y = b by sparse Cholesky (sparse_cholesky.h), unless the problem brings
+//!    its relaxed optimum (MixedIntegerProblem::relaxed).
 //! 3. Greedy rounding: repeatedly fix the `variables_per_step` cheapest not yet rounded integer
 //!    variables to their nearest integer and update the others. Two update engines:
 //!    - Gauss-Seidel phase, while more than `dense_rounding_limit` integer variables are left
@@ -25,6 +26,11 @@
 //!      (v - y_j)^2 / (2 Sigma_jj), the rounding cost used there. Each step is a rank-one update
 //!      of Sigma, no sparse solve at all; this is the exact greedy MIQ rounding, fast.
 //!    A final solve with all integers fixed gives the continuous variables their exact optimum.
+//!    After a dense phase it reuses that phase's factorization when that is cheaper than a new
+//!    one: with y0 the exact solution before the phase and R its k integers, fixing y_R = v
+//!    gives y0 + A_p^{-1} E_R lambda with Sigma lambda = v - y0_R (Sigma the phase's covariance
+//!    block, one dense k by k Cholesky), then iterative refinement of the same form down to
+//!    round-off; a new factorization only if the refinement does not get there.
 //!    Rounding is to the nearest integer (std::round, halves away from zero); ties in cost go to
 //!    the smaller variable index, so runs are deterministic.
 //!    Validity (optional, MixedIntegerOptions::check): before a variable that decides a watched
@@ -79,6 +85,11 @@ struct MixedIntegerProblem {
   Eigen::SparseMatrix<double> C;  //!< m by n linear equality constraints (may be 0 by n; may be redundant)
   Eigen::VectorXd d;              //!< m
   std::vector<int> integer_variables;  //!< indices in [0,n) that must take integer values (duplicates ignored)
+  //! Optional (empty: the solver computes it): the relaxed optimum, a minimizer of E subject to
+  //! C x = d with integrality ignored, for callers that know it in closed form (lq-field's
+  //! transport along the dual spanning forest). It replaces the relaxed factorization when it
+  //! checks out (C x = d and a vanishing reduced gradient, to round-off); otherwise it is ignored.
+  Eigen::VectorXd relaxed;
 };
 
 //! \brief How the rounding estimates the cost of rounding one variable (Gauss-Seidel phase; the
@@ -183,6 +194,8 @@ struct MixedIntegerResult {
   Eigen::VectorXd x;              //!< n, integer variables exactly integral
   int rounding_steps = 0;         //!< number of greedy steps taken
   int full_solves = 0;            //!< direct sparse (re-)factorizations
+  bool relaxed_given = false;     //!< the problem's relaxed optimum was used (no relaxed solve)
+  bool final_solve_reused = false;  //!< the final solve reused the dense phase's factorization
   int local_solves = 0;           //!< steps settled by Gauss-Seidel alone
   int redundant_constraints = 0;  //!< constraint rows found linearly dependent and dropped
   double energy = 0;              //!< E(x) at the solution

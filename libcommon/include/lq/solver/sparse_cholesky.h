@@ -66,6 +66,10 @@ class SparseCholesky {
   //! \brief The backend actually used (never Default).
   Backend backend() const { return backend_; }
 
+  //! \brief Floating-point operations of one numeric factorization with the current analysis
+  //! (sum over the factor's columns of their squared entry counts; 0 before any factorization).
+  double factorization_flops() const { return factorization_flops_; }
+
   //! \brief Number of symbolic analyses and numeric factorizations done so far.
   int analyses() const { return analyses_; }
   int factorizations() const { return factorizations_; }
@@ -77,6 +81,7 @@ class SparseCholesky {
   double pivot_ratio_ = 0;
   int analyses_ = 0;
   int factorizations_ = 0;
+  double factorization_flops_ = 0;
 };
 
 }  // namespace lq
