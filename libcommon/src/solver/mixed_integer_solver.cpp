@@ -547,9 +547,10 @@ class FinalFromDenseFactor {
   FinalFromDenseFactor(const Eigen::MatrixXd& sigma, const Eigen::VectorXd& y0, const std::vector<int>& open)
       : llt_(sigma), y0_(y0), open_(open) {}
 
-  // Whether the dense Cholesky of Sigma (k^3/3 operations) and a few solves cost less than a new
-  // sparse factorization.
-  static bool pays(int k, const SparseCholesky& chol) {
+  // Whether to take this path: by the option, or when the dense Cholesky of Sigma (k^3/3
+  // operations) and a few solves cost less than a new sparse factorization.
+  static bool wanted(FinalSolve mode, int k, const SparseCholesky& chol) {
+    if (mode != FinalSolve::Cheaper) return mode == FinalSolve::Reuse;
     return static_cast<double>(k) * k * k / 3.0 <= chol.factorization_flops();
   }
 
@@ -600,7 +601,8 @@ void round_densely(RoundingState& s) {
   if (!s.y_exact || s.sys.fixed_at_factorization() != s.sys.fixed_count()) s.solve_pinned();
   Eigen::MatrixXd sigma = s.sys.cholesky().inverse_block(s.remaining);
   std::optional<FinalFromDenseFactor> final_solve;
-  if (!s.sys.regularized() && FinalFromDenseFactor::pays(static_cast<int>(s.remaining.size()), s.sys.cholesky()))
+  if (!s.sys.regularized() &&
+      FinalFromDenseFactor::wanted(s.options.final_solve, static_cast<int>(s.remaining.size()), s.sys.cholesky()))
     final_solve.emplace(sigma, s.y, s.remaining);
   const int factorizations = s.sys.cholesky().factorizations();
   DenseRounding dense(s, std::move(sigma));

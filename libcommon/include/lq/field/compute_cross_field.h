@@ -55,8 +55,15 @@ struct FieldOptions {
   //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h). Multiple rounding
   //! (rounding.multiple_rounding_threshold, lq-field --multiple-rounding) is off by default: it
   //! takes far fewer rounding steps, but the re-factorizations it needs cost as much as the
-  //! Gauss-Seidel updates it saves.
-  MixedIntegerOptions rounding;
+  //! Gauss-Seidel updates it saves. The final solve reuses the dense phase's factorization where
+  //! that is cheaper (FinalSolve::Cheaper; the field is the same to round-off).
+  MixedIntegerOptions rounding = field_rounding_options();
+
+  static MixedIntegerOptions field_rounding_options() {
+    MixedIntegerOptions o;
+    o.final_solve = FinalSolve::Cheaper;
+    return o;
+  }
 };
 
 //! \brief Figures of a run (lq-field's sidecar "stats").

@@ -26,8 +26,8 @@
 //!      (v - y_j)^2 / (2 Sigma_jj), the rounding cost used there. Each step is a rank-one update
 //!      of Sigma, no sparse solve at all; this is the exact greedy MIQ rounding, fast.
 //!    A final solve with all integers fixed gives the continuous variables their exact optimum.
-//!    After a dense phase it reuses that phase's factorization when that is cheaper than a new
-//!    one: with y0 the exact solution before the phase and R its k integers, fixing y_R = v
+//!    After a dense phase it can reuse that phase's factorization (MixedIntegerOptions::
+//!    final_solve; by default only when asked): with y0 the exact solution before the phase and R its k integers, fixing y_R = v
 //!    gives y0 + A_p^{-1} E_R lambda with Sigma lambda = v - y0_R (Sigma the phase's covariance
 //!    block, one dense k by k Cholesky), then iterative refinement of the same form down to
 //!    round-off; a new factorization only if the refinement does not get there.
@@ -145,6 +145,13 @@ struct FoldCheck {
   bool active() const { return !positive.empty(); }
 };
 
+//! \brief How the final solve after a dense phase is done (see the file comment).
+enum class FinalSolve {
+  Refactorize,  //!< always a new factorization
+  Cheaper,      //!< reuse the dense phase's factorization when k^3/3 <= the sparse factorization's flops
+  Reuse,        //!< always reuse it (a new factorization only if the refinement fails)
+};
+
 //! \brief How the rounding proceeds.
 struct MixedIntegerOptions {
   //! Integer variables fixed per rounding step (the cheapest ones first). 1 = classic MIQ.
@@ -183,6 +190,10 @@ struct MixedIntegerOptions {
   double regularization = 1e-8;
   //! Sparse factorization backend (default Eigen's SimplicialLDLT; CHOLMOD on request).
   SparseCholesky::Backend linear_solver = SparseCholesky::Backend::Default;
+  //! The final solve after a dense phase: the same result to round-off either way. The default
+  //! keeps a new factorization, whose round-off lq-param's maps were measured with (its
+  //! injectivity repair amplifies round-off on a few meshes); lq-field takes Cheaper.
+  FinalSolve final_solve = FinalSolve::Refactorize;
   //! Optional validity test of each rounding choice (see RoundingCheck and the file comment).
   RoundingCheck check;
   //! Optional fold test of each rounding choice in the dense phase (see FoldCheck).
