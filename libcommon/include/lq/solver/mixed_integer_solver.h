@@ -10,7 +10,8 @@
 //! The algorithm:
 //! 1. Elimination (constraint_elimination.h): x = P y + q; the reduced problem over y is
 //!    unconstrained, A = P^T H P, b = P^T (g - H q). Redundant rows are dropped and counted.
-//! 2. Relaxed solve: A y = b by sparse Cholesky (sparse_cholesky.h).
+//! 2. Relaxed solve: A y = b by sparse Cholesky (sparse_cholesky.h), unless the problem brings
+//!    its relaxed optimum (MixedIntegerProblem::relaxed).
 //! 3. Greedy rounding: repeatedly fix the `variables_per_step` cheapest not yet rounded integer
 //!    variables to their nearest integer and update the others. Two update engines:
 //!    - Gauss-Seidel phase, while more than `dense_rounding_limit` integer variables are left
@@ -25,6 +26,11 @@
 //!      (v - y_j)^2 / (2 Sigma_jj), the rounding cost used there. Each step is a rank-one update
 //!      of Sigma, no sparse solve at all; this is the exact greedy MIQ rounding, fast.
 //!    A final solve with all integers fixed gives the continuous variables their exact optimum.
+//!    After a dense phase it can reuse that phase's factorization (MixedIntegerOptions::
+//!    final_solve; by default only when asked): with y0 the exact solution before the phase and R its k integers, fixing y_R = v
+//!    gives y0 + A_p^{-1} E_R lambda with Sigma lambda = v - y0_R (Sigma the phase's covariance
+//!    block, one dense k by k Cholesky), then iterative refinement of the same form down to
+//!    round-off; a new factorization only if the refinement does not get there.
 //!    Rounding is to the nearest integer (std::round, halves away from zero); ties in cost go to
 //!    the smaller variable index, so runs are deterministic.
 //!    Validity (optional, MixedIntegerOptions::check): before a variable that decides a watched
@@ -79,6 +85,11 @@ struct MixedIntegerProblem {
   Eigen::SparseMatrix<double> C;  //!< m by n linear equality constraints (may be 0 by n; may be redundant)
   Eigen::VectorXd d;              //!< m
   std::vector<int> integer_variables;  //!< indices in [0,n) that must take integer values (duplicates ignored)
+  //! Optional (empty: the solver computes it): the relaxed optimum, a minimizer of E subject to
+  //! C x = d with integrality ignored, for callers that know it in closed form (lq-field's
+  //! transport along the dual spanning forest). It replaces the relaxed factorization when it
+  //! checks out (C x = d and a vanishing reduced gradient, to round-off); otherwise it is ignored.
+  Eigen::VectorXd relaxed;
 };
 
 //! \brief How the rounding estimates the cost of rounding one variable (Gauss-Seidel phase; the
@@ -134,6 +145,13 @@ struct FoldCheck {
   bool active() const { return !positive.empty(); }
 };
 
+//! \brief How the final solve after a dense phase is done (see the file comment).
+enum class FinalSolve {
+  Refactorize,  //!< always a new factorization
+  Cheaper,      //!< reuse the dense phase's factorization when k^3/3 <= the sparse factorization's flops
+  Reuse,        //!< always reuse it (a new factorization only if the refinement fails)
+};
+
 //! \brief How the rounding proceeds.
 struct MixedIntegerOptions {
   //! Integer variables fixed per rounding step (the cheapest ones first). 1 = classic MIQ.
@@ -172,6 +190,10 @@ struct MixedIntegerOptions {
   double regularization = 1e-8;
   //! Sparse factorization backend (default Eigen's SimplicialLDLT; CHOLMOD on request).
   SparseCholesky::Backend linear_solver = SparseCholesky::Backend::Default;
+  //! The final solve after a dense phase: the same result to round-off either way. The default
+  //! keeps a new factorization, whose round-off lq-param's maps were measured with (its
+  //! injectivity repair amplifies round-off on a few meshes); lq-field takes Cheaper.
+  FinalSolve final_solve = FinalSolve::Refactorize;
   //! Optional validity test of each rounding choice (see RoundingCheck and the file comment).
   RoundingCheck check;
   //! Optional fold test of each rounding choice in the dense phase (see FoldCheck).
@@ -183,6 +205,8 @@ struct MixedIntegerResult {
   Eigen::VectorXd x;              //!< n, integer variables exactly integral
   int rounding_steps = 0;         //!< number of greedy steps taken
   int full_solves = 0;            //!< direct sparse (re-)factorizations
+  bool relaxed_given = false;     //!< the problem's relaxed optimum was used (no relaxed solve)
+  bool final_solve_reused = false;  //!< the final solve reused the dense phase's factorization
   int local_solves = 0;           //!< steps settled by Gauss-Seidel alone
   int redundant_constraints = 0;  //!< constraint rows found linearly dependent and dropped
   double energy = 0;              //!< E(x) at the solution
