@@ -20,6 +20,8 @@ nlohmann::json param_stats_json(const ParamStats& st) {
           {"branch_vertices_rounded", st.branch_vertices_rounded},
           {"winding_unjudged_vertices", st.winding_unjudged_vertices},
           {"repair_undone_for_branch_points", st.repair_undone_for_branch_points},
+          {"handle_loops", st.handle_loops}, {"handle_loop_shortest_over_s", st.handle_loop_shortest_over_s},
+          {"handle_loops_rotating", st.handle_loops_rotating}, {"handle_periods_moved", st.handle_periods_moved},
           {"warnings", st.warnings},
           {"seconds_setup", st.seconds_setup}, {"seconds_solve", st.seconds_solve},
           {"seconds", st.seconds},

@@ -59,6 +59,13 @@ void add_options(CLI::App& app, ParamCli& c) {
                "Count branch points (vertices whose (u,v) corner angles do not sum to what their index "
                "implies) as invalid next to the unintended fold-overs: in the stiffening's choice of round "
                "and in the repair, undone when it leaves more of both (experimental)");
+  app.add_flag("--keep-handle-periods", c.options.keep_handle_periods,
+               "Keep the integer period of every short handle loop without holonomy rotation on the floor or "
+               "the ceiling of its relaxed value while rounding, so that no rounding pulls a handle's ring "
+               "of quads towards nothing (experimental)");
+  app.add_flag("--handle-loops", c.options.report_handle_loops,
+               "Find the shortest loop around each handle and report the loops in the sidecar (handle_loops, "
+               "handle_loop_shortest_over_s: its length in units of s, handle_periods_moved)");
   app.add_flag("--ascii", c.ascii, "Write ASCII PLY instead of binary little-endian");
 }
 
@@ -91,6 +98,8 @@ nlohmann::json param_parameters(const ParamCli& c, const nlohmann::json& up) {
                      {"round_per_step", options.solver.variables_per_step}, {"repair", options.repair},
                      {"separate_cones", options.separate_cones}, {"fold_aware_rounding", options.fold_aware_rounding},
                      {"branch_points_invalid", options.branch_points_invalid},
+                     {"keep_handle_periods", options.keep_handle_periods},
+                     {"handle_loops", options.report_handle_loops},
                      {"sizing", options.sizing.size() > 0}};
   return params;
 }

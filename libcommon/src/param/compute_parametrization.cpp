@@ -11,6 +11,8 @@
 #include "lq/param/cone_separation.h"
 #include "lq/param/cut_graph.h"
 #include "lq/param/cut_mesh.h"
+#include "lq/param/handle_loops.h"
+#include "lq/param/handle_period_check.h"
 #include "lq/param/map_validity.h"
 #include "lq/param/orientation_energy.h"
 #include "lq/param/projected_cross.h"
@@ -172,6 +174,8 @@ struct MapSetup {
   ProjectedCross cross;
   SeamlessConstraints sc;
   std::vector<std::pair<int, int>> cone_pairs;
+  std::vector<DualLoop> loops;  // short handle loops, one around each handle first
+  std::vector<LoopForm> loop_forms;
 };
 
 MapSetup set_up_map(const TriMesh& mesh, const CrossField& field, const ParamOptions& options,
@@ -188,6 +192,8 @@ MapSetup set_up_map(const TriMesh& mesh, const CrossField& field, const ParamOpt
   report(progress, 0.1, "param: constraints");
   m.sc = seamless_constraints(mesh, m.graph, m.cut, m.cross, m.singular, features, options.align_boundary);
   m.cone_pairs = nearby_cone_copies(mesh, m.cut, m.singular, m.S);
+  if (options.keep_handle_periods || options.report_handle_loops) m.loops = short_handle_loops(mesh);
+  for (const DualLoop& loop : m.loops) m.loop_forms.push_back(loop_form(mesh, loop, m.cut, m.sc));
   return m;
 }
 
@@ -268,6 +274,7 @@ RoundedMap solve_with_stiffening(const TriMesh& mesh, const MapSetup& m, const P
                                  const Progress& progress) {
   MixedIntegerOptions solver = options.solver;
   if (options.separate_cones && !solver.check.active()) solver.check = cone_separation_check(m.cone_pairs);
+  if (options.keep_handle_periods) solver.check = combine_checks(solver.check, handle_period_check(m.loop_forms));
   const Eigen::Index nf = Eigen::Index(mesh.n_faces());
   Eigen::VectorXd weight = Eigen::VectorXd::Ones(nf);
   RoundedMap now, best;
@@ -379,6 +386,18 @@ double uv_extent(const Eigen::MatrixXd& uv, double edge_length) {
   return extent;
 }
 
+//! The short handle loops: how many, the shortest in units of s, and the non-rotating periods
+//! the rounding moved a unit or more from their relaxed values.
+void handle_figures(const TriMesh& mesh, const MapSetup& m, const RoundedMap& map, ParamStats& st) {
+  st.handle_loops = int(m.loops.size());
+  double mean_s = m.S.mean();
+  st.handle_loop_shortest_over_s = m.loops.empty() ? 0 : m.loops.front().length / mean_s;
+  for (const LoopForm& f : m.loop_forms) st.handle_loops_rotating += f.rotation != 0;
+  if (map.res.relaxed_x.size() == map.res.x.size())
+    st.handle_periods_moved = handle_periods_moved(m.loop_forms, map.res.relaxed_x, map.res.x);
+  (void)mesh;
+}
+
 //! The cut, constraint and solver figures.
 void structure_figures(const TriMesh& mesh, const MapSetup& m, const RoundedMap& map, const RepairStats& repair,
                        ParamStats& st) {
@@ -406,6 +425,7 @@ void structure_figures(const TriMesh& mesh, const MapSetup& m, const RoundedMap&
   st.cones_kept_apart = map.res.apart_fixed;
   st.fold_rejections = map.res.fold_rejections;
   st.relaxed_energy = map.relaxed_energy;
+  handle_figures(mesh, m, map, st);
 }
 
 }  // namespace

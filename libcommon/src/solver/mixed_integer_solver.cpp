@@ -563,6 +563,8 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
   report(progress, 0.0, "relaxed solve");
   s.solve_pinned();
   res.relaxed_energy = 0.5 * s.y.dot(rp.A * s.y) - rp.b.dot(s.y) + rp.energy_constant;
+  res.relaxed_x = rp.el.P * s.y + rp.el.q;
+  if (options.check.relaxed) options.check.relaxed(res.relaxed_x);
   res.seconds_relaxed = seconds_since(t1);
 
   // 3. Rounding: all at once, or greedy by local updates and then exactly on the dense block.

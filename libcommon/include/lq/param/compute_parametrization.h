@@ -62,6 +62,14 @@ struct ParamOptions {
   //! repair, which is undone when it leaves more of both together than the rounded map had
   //! (untangling can turn a fold into a branch point). Off by default (docs/RESULTS.md).
   bool branch_points_invalid = false;
+  //! Keep the period of every short handle loop without holonomy rotation on the floor or the
+  //! ceiling of its relaxed value while rounding (handle_period_check.h). Off by default
+  //! (docs/RESULTS.md).
+  bool keep_handle_periods = false;
+  //! Find the short handle loops and report them (ParamStats::handle_loops ...) even without
+  //! keep_handle_periods; off by default, as the search costs about a quarter of a solve on a
+  //! high-genus mesh.
+  bool report_handle_loops = false;
   //! Neighbourhood radius of that local update, in rings of the reduced system's graph.
   int fold_rings = 3;
   //! Rounding strategy of the mixed-integer solver. The default differs from
@@ -120,6 +128,10 @@ struct ParamStats {
   int branch_vertices_rounded = 0;   //!< branch points of the rounded map, before the repair
   int winding_unjudged_vertices = 0; //!< vertices next to a flipped or collapsed face (not judged)
   bool repair_undone_for_branch_points = false;  //!< branch_points_invalid undid the repair
+  int handle_loops = 0;          //!< short handle loops found (handle_loops.h): 2·genus, when searched
+  double handle_loop_shortest_over_s = 0;  //!< the shortest one's length / mean S(f) (0 if none)
+  int handle_loops_rotating = 0; //!< ... of them with a holonomy rotation (periods not watched)
+  int handle_periods_moved = 0;  //!< non-rotating period coordinates a unit or more from relaxed
   //! What the figures above show to be broken (empty when fine), one sentence each.
   std::vector<std::string> warnings;
   double relaxed_energy = 0;     //!< E_orient of the relaxed optimum of the last solve (a lower

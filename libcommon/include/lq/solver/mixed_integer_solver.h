@@ -111,6 +111,9 @@ struct RoundingCheck {
   //! exact energy increase that keep the points apart (apart_rounding.h). Pairs decided in the
   //! Gauss-Seidel phase, or over continuous variables, are left to `violations` alone.
   std::vector<std::pair<int, int>> apart;
+  //! Optional: called once with the relaxed optimum x, before the first rounding, so that
+  //! `violations` can judge the rounded values against the relaxed ones.
+  std::function<void(const Eigen::VectorXd& relaxed_x)> relaxed;
 
   bool active() const { return !watched.empty() && bool(violations); }
 };
@@ -189,6 +192,7 @@ struct MixedIntegerResult {
   double max_constraint_residual = 0;  //!< max |C x - d|
 
   double relaxed_energy = 0;       //!< E at the relaxed (continuous) optimum: a lower bound
+  Eigen::VectorXd relaxed_x;       //!< n, the relaxed (continuous) optimum, before any rounding
   int reduced_variables = 0;       //!< size of the reduced (unconstrained) problem
   int eliminated_variables = 0;    //!< variables eliminated by constraints (= independent rows)
   int integer_free = 0;            //!< integer variables left free by the elimination (rounded)
