@@ -388,14 +388,13 @@ double uv_extent(const Eigen::MatrixXd& uv, double edge_length) {
 
 //! The short handle loops: how many, the shortest in units of s, and the non-rotating periods
 //! the rounding moved a unit or more from their relaxed values.
-void handle_figures(const TriMesh& mesh, const MapSetup& m, const RoundedMap& map, ParamStats& st) {
+void handle_figures(const MapSetup& m, const RoundedMap& map, ParamStats& st) {
   st.handle_loops = int(m.loops.size());
-  double mean_s = m.S.mean();
+  const double mean_s = m.S.mean();
   st.handle_loop_shortest_over_s = m.loops.empty() ? 0 : m.loops.front().length / mean_s;
   for (const LoopForm& f : m.loop_forms) st.handle_loops_rotating += f.rotation != 0;
   if (map.res.relaxed_x.size() == map.res.x.size())
     st.handle_periods_moved = handle_periods_moved(m.loop_forms, map.res.relaxed_x, map.res.x);
-  (void)mesh;
 }
 
 //! The cut, constraint and solver figures.
@@ -425,7 +424,7 @@ void structure_figures(const TriMesh& mesh, const MapSetup& m, const RoundedMap&
   st.cones_kept_apart = map.res.apart_fixed;
   st.fold_rejections = map.res.fold_rejections;
   st.relaxed_energy = map.relaxed_energy;
-  handle_figures(mesh, m, map, st);
+  handle_figures(m, map, st);
 }
 
 }  // namespace
