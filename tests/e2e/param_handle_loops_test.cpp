@@ -9,6 +9,7 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "implicit_meshes.h"
 #include "test_meshes.h"
 
 namespace {
