@@ -65,6 +65,13 @@ void add_options(CLI::App& app, ParamCli& c) {
   app.add_flag("--repair-reject-branch-points", c.options.repair_options.reject_branch_points,
                "Retry a repaired part that makes a new branch point with a rotation term, and reject it "
                "if it still does (experimental: far fewer branch points, but more folds and a worse extraction)");
+  app.add_flag("--keep-handle-periods", c.options.keep_handle_periods,
+               "Keep the integer period of every short handle loop without holonomy rotation on the floor or "
+               "the ceiling of its relaxed value while rounding, so that no rounding pulls a handle's ring "
+               "of quads towards nothing (experimental)");
+  app.add_flag("--handle-loops", c.options.report_handle_loops,
+               "Find the shortest loop around each handle and report the loops in the sidecar (handle_loops, "
+               "handle_loop_shortest_over_s: its length in units of s, handle_periods_moved)");
   app.add_flag("--ascii", c.ascii, "Write ASCII PLY instead of binary little-endian");
 }
 
@@ -99,6 +106,8 @@ nlohmann::json param_parameters(const ParamCli& c, const nlohmann::json& up) {
                      {"branch_points_invalid", options.branch_points_invalid},
                      {"repair_parts", options.repair_options.separate_parts},
                      {"repair_reject_branch_points", options.repair_options.reject_branch_points},
+                     {"keep_handle_periods", options.keep_handle_periods},
+                     {"handle_loops", options.report_handle_loops},
                      {"sizing", options.sizing.size() > 0}};
   return params;
 }

@@ -659,6 +659,8 @@ MixedIntegerResult solve_mixed_integer(const MixedIntegerProblem& problem,
   res.relaxed_given = problem.relaxed.size() > 0 && take_relaxed(problem.relaxed, rp, s);
   if (!res.relaxed_given) s.solve_pinned();
   res.relaxed_energy = 0.5 * s.y.dot(rp.A * s.y) - rp.b.dot(s.y) + rp.energy_constant;
+  res.relaxed_x = rp.el.P * s.y + rp.el.q;
+  if (options.check.relaxed) options.check.relaxed(res.relaxed_x);
   res.seconds_relaxed = seconds_since(t1);
 
   // 3. Rounding: all at once, or greedy by local updates and then exactly on the dense block.
