@@ -494,8 +494,9 @@ MixedIntegerProblem field_like(int w, int h, unsigned seed) {
   return p;
 }
 
+// Correctness at scale only: the printed times are for reading, speed is measured in tests/bench.
 void check_large(const MixedIntegerProblem& p, const MixedIntegerOptions& o, const char* what,
-                 double max_cpu_seconds, std::vector<int> pinned = {0}) {
+                 std::vector<int> pinned = {0}) {
   auto t0 = std::chrono::steady_clock::now();
   std::clock_t c0 = std::clock();
   MixedIntegerResult r = lq::solve_mixed_integer(p, o);
@@ -519,7 +520,6 @@ void check_large(const MixedIntegerProblem& p, const MixedIntegerOptions& o, con
   for (int i = 0; i < grad.size(); ++i)
     if (!fixed[i]) worst = std::max(worst, std::abs(grad[i]));
   EXPECT_LT(worst, 1e-8) << what << ": continuous variables not optimal";
-  EXPECT_LT(cpu, max_cpu_seconds) << what << " (process CPU time; the machine is shared)";
 }
 
 // A parametrization-like problem: u per vertex of a w by w grid fitting a target gradient, a
@@ -577,7 +577,7 @@ MixedIntegerProblem param_like(int w, int segments, int positions, std::vector<i
 TEST(MixedIntegerSolverLarge, ParamLike100kDensePhase) {
   std::vector<int> constrained;
   MixedIntegerProblem p = param_like(316, 10, 300, &constrained);
-  check_large(p, {}, "param-like 316x316, 10 translations + 300 positions", 4.0, constrained);
+  check_large(p, {}, "param-like 316x316, 10 translations + 300 positions", constrained);
 }
 
 TEST(MixedIntegerSolver, BackendsAgree) {
@@ -621,14 +621,14 @@ TEST(MixedIntegerSolver, FieldWithoutPinIsRegularizedAndMatchesPinned) {
 TEST(MixedIntegerSolverLarge, ChainDensePhase) {
   // A long thin elimination tree: inverse_block goes through dense solves.
   MixedIntegerProblem p = long_chain(100000, 100);
-  check_large(p, {}, "chain 1e5, 100 integers, dense phase", 3.0);
+  check_large(p, {}, "chain 1e5, 100 integers, dense phase");
 }
 
 TEST(MixedIntegerSolverLarge, FieldLikeGaussSeidelThenDense) {
   MixedIntegerProblem p = field_like(80, 80, 1);
   MixedIntegerOptions o;
   o.dense_rounding_limit = 500;
-  check_large(p, o, "field-like 80x80", 10.0);
+  check_large(p, o, "field-like 80x80");
 }
 
 TEST(MixedIntegerSolverLarge, FieldLikeGaussSeidelMatchesExactOnSmallGrid) {
