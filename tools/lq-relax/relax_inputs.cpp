@@ -5,6 +5,7 @@
 
 #include "lq/formats/sha256.h"
 #include "lq/formats/stage_io.h"
+#include "lq/formats/stage_properties.h"
 #include "lq/util/errors.h"
 
 namespace lq::tools {
@@ -70,7 +71,7 @@ std::string input_mesh_from_chain(const nlohmann::json& quads_sidecar, const std
   for (int depth = 0; depth < 8; ++depth) {
     current_file = at;
     const std::string next = first_input(j, at);
-    if (schema_of(j).rfind("lq.normals/", 0) == 0) return next;
+    if (schema_of(j).rfind(std::string(formats::kNormalsSchema.name) + "/", 0) == 0) return next;
     const std::string next_sidecar = fs::path(next).replace_extension(".json").string();
     if (!fs::exists(next_sidecar))
       throw InputError("cannot follow the inputs to the input mesh: " + next_sidecar + " not found (give --input)");
@@ -89,7 +90,7 @@ void check_recorded_hash(const nlohmann::json& sidecar, const std::string& path,
       warnings.push_back(path + ": differs from the file its sidecar recorded (edited or replaced?)");
 }
 
-// lq_sizing of the param stage the quads were extracted from (inputs[0] of their sidecar).
+// The sizing field of the param stage the quads were extracted from (inputs[0] of their sidecar).
 Eigen::VectorXd param_sizing(const nlohmann::json& quads_sidecar, const std::string& sidecar_path,
                              std::vector<std::string>& warnings, std::string& current_file) {
   const auto it = quads_sidecar.find("inputs");
@@ -100,9 +101,9 @@ Eigen::VectorXd param_sizing(const nlohmann::json& quads_sidecar, const std::str
   if (fs::path(param).extension() != ".ply" || !fs::exists(param)) return {};
   current_file = param;
   const formats::LoadedStage stage =
-      formats::read_stage(param, "lq.param", 1, [&](const std::string& w) { warnings.push_back(param + ": " + w); });
-  if (!stage.file.has(formats::Element::Face, "lq_sizing")) return {};
-  return stage.file.columns(formats::Element::Face, {"lq_sizing"}).col(0);
+      formats::read_stage(param, formats::kParamSchema.name, formats::kParamSchema.major, [&](const std::string& w) { warnings.push_back(param + ": " + w); });
+  if (!stage.file.has(formats::Element::Face, formats::property::sizing)) return {};
+  return stage.file.columns(formats::Element::Face, {formats::property::sizing}).col(0);
 }
 
 }  // namespace
@@ -119,8 +120,9 @@ RelaxInputs read_relax_inputs(const std::string& quads_path, const std::string& 
   in.quads = polygon_mesh(formats::read_polygon_soup(quads_path));
   current_file = sidecar_path;
   in.sidecar = read_json(sidecar_path);
-  if (schema_of(in.sidecar) != "lq.quads/1")
-    throw InputError("schema '" + schema_of(in.sidecar) + "' is not lq.quads/1 (a sidecar of lq-extract)");
+  if (schema_of(in.sidecar) != formats::kQuadsSchema.text())
+    throw InputError("schema '" + schema_of(in.sidecar) + "' is not " + formats::kQuadsSchema.text() +
+                     " (a sidecar of lq-extract)");
   in.parameters = in.sidecar.value("parameters", nlohmann::json::object());
   const auto s = in.parameters.find("target_edge_length");
   if (s == in.parameters.end() || !s->is_number() || !(s->get<double>() > 0))

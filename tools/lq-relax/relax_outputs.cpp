@@ -8,6 +8,7 @@
 #include "lq/formats/quality_json.h"
 #include "lq/formats/sha256.h"
 #include "lq/formats/stage_io.h"
+#include "lq/formats/stage_properties.h"
 #include "lq/formats/write_polygon_mesh.h"
 #include "lq/metrics/edge_length_by_sizing.h"
 #include "lq/metrics/surface_projector.h"
@@ -60,11 +61,11 @@ void write_relax_outputs(const std::string& output, const std::string& input, bo
   namespace fs = std::filesystem;
   const std::string ply_path = fs::path(output).replace_extension(".ply").string();
   const std::string json_path = fs::path(output).replace_extension(".json").string();
-  const std::string ply = formats::polygon_ply_bytes(relaxed, "lq.relax/1", ascii);
+  const std::string ply = formats::polygon_ply_bytes(relaxed, formats::kRelaxSchema.text(), ascii);
   const std::string obj = formats::obj_bytes(relaxed, "lodquad lq-relax " + std::string(LQ_VERSION) + " from " + input);
   nlohmann::json params = in.parameters;
   params["relax"] = options_json(options);
-  nlohmann::json side = formats::new_sidecar("lq.relax/1", ctx.tool(), ctx.argv(), params);
+  nlohmann::json side = formats::new_sidecar(formats::kRelaxSchema.text(), ctx.tool(), ctx.argv(), params);
   formats::add_input(side, input);
   formats::add_input(side, in.mesh_path);
   side["outputs"] = {{{"path", fs::path(output).filename().string()}, {"sha256", formats::sha256_hex(obj)}},

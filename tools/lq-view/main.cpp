@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "Output page, e.g. NAME.view.html")->required();
   app.add_option("--title", in.title, "Page title (default: the first file's name)");
   app.add_option("--max-glyphs", in.max_glyphs,
-                 "Draw at most this many normal / cross glyphs; beyond it faces are subsampled (default 30000)");
+                 "Draw at most this many normal / cross glyphs; beyond it faces are subsampled")
+      ->capture_default_str();
   app.add_option("--three-dir", three_dir,
                  "The three npm package folder (default: $LQ_THREE_DIR, else scripts/viewer/node_modules/three "
                  "of this checkout, installed by scripts/install-viewer-deps)");

@@ -20,6 +20,7 @@ inline const StageSchema kNormalsSchema{"lq.normals", 1};
 inline const StageSchema kFieldSchema{"lq.field", 1};
 inline const StageSchema kParamSchema{"lq.param", 1};
 inline const StageSchema kQuadsSchema{"lq.quads", 1};
+inline const StageSchema kRelaxSchema{"lq.relax", 1};
 
 //! Custom property names (the `lq_` prefix marks them as ours).
 namespace property {
