@@ -80,7 +80,8 @@ TEST(FieldTool, CloseConePairsAreJudgedAndTheUnforcedOnesMoved) {
   lq::test::write_obj(lq::test::mesh_soup(m), dir + "/noisy.obj");
   // sigma = 0 (stock MIQ) on a noisy sphere, s = 0.3 of the diagonal: the noise holds two of its eight
   // cones closer than s, and their neighbourhood has less curvature than their index.
-  auto r = normals_and_field(dir + "/noisy.obj", dir + "/off", "--relative-edge-length 0.3 --sigma 0", "");
+  auto r = normals_and_field(dir + "/noisy.obj", dir + "/off", "--relative-edge-length 0.3 --sigma 0",
+                             "--no-move-unforced-cones");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json off = lq::test::read_json(dir + "/off.field.json");
   const nlohmann::json& st = off["stats"];
@@ -98,7 +99,7 @@ TEST(FieldTool, CloseConePairsAreJudgedAndTheUnforcedOnesMoved) {
   ASSERT_GT(st["cones_below_spacing_unforced"].get<int>(), 0) << "the noise must leave unforced pairs";
   EXPECT_EQ(st["cones_moved_unforced"], 0);
 
-  r = run_command(tool_path("lq-field") + " -q " + dir + "/off.normals.ply -o " + dir + "/on.field.ply --move-unforced-cones");
+  r = run_command(tool_path("lq-field") + " -q " + dir + "/off.normals.ply -o " + dir + "/on.field.ply");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json on = lq::test::read_json(dir + "/on.field.json");
   EXPECT_EQ(on["parameters"]["field"]["move_unforced_cones"], true);

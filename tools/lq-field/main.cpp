@@ -95,9 +95,10 @@ void add_options(CLI::App& app, FieldCli& c) {
                  "Cancel opposite-sign cone pairs closer than this many s (target edge length from the input's "
                  "sidecar); 0 = off")
       ->capture_default_str()->check(cli::non_negative());
-  app.add_flag("--move-unforced-cones", options.move_unforced_cones,
-               "After the spreading, move one cone of every pair closer than the spacing that the filtered "
-               "curvature around it does not force (the sidecar's close_cone_pairs) to the nearest free vertex");
+  cli::add_clearing_flag(app, "--no-move-unforced-cones", options.move_unforced_cones,
+                         "Keep the cones of the pairs closer than the spacing that the filtered curvature around "
+                         "them does not force (the sidecar's close_cone_pairs); by default one cone of each such "
+                         "pair moves to the nearest free vertex within 3 s");
   app.add_flag("--no-boundary-alignment", c.no_boundary, "Do not align the crosses of boundary faces to the boundary");
   cli::add_enum_option(app, "--solver", options.solver, kSolverNames,
                        "miq (mixed-integer, greedy rounding, the paper's) or smoothest "

@@ -54,8 +54,9 @@ struct FieldOptions {
   //! 0 = off. Units of s.
   double cone_spacing = 1.0;
   //! After the spreading, move a cone out of every close pair the curvature does not force
-  //! (ConeSpacingOptions::move_unforced).
-  bool move_unforced_cones = false;
+  //! (ConeSpacingOptions::move_unforced): such a pair is not the geometry's, and two cones closer
+  //! than s cannot sit on distinct integer points without folding the map.
+  bool move_unforced_cones = true;
   //! Rounding strategy of the MIQ solver (lq/solver/mixed_integer_solver.h). Multiple rounding
   //! (rounding.multiple_rounding_threshold, lq-field --multiple-rounding) is off by default: it
   //! takes far fewer rounding steps, but the re-factorizations it needs cost as much as the
