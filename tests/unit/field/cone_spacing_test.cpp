@@ -122,28 +122,47 @@ void plant_pair(const TriMesh& mesh, std::vector<int>& p, int a, int c) {
   }
 }
 
-TEST(ConeSpacing, ClusterOfThreeIsSpreadToTheSpacing) {
-  const TriMesh mesh = test::make_grid(60, 60, 1.0, 1.0);
-  const double s = 0.2;
+// Three +1/4 cones planted within 0.5 s of each other on a flat grid of the unit square (s =
+// planted_spacing), their -1/4 partners far from them and from each other; the angles re-solved
+// for the planted jumps, and the indices they give.
+struct PlantedCluster {
+  TriMesh mesh;
+  CrossField field;
+  std::vector<int> p;
+  Eigen::VectorXd kappa, theta, K;
+  std::vector<int> q;
+};
+constexpr double planted_spacing = 0.2;
+
+PlantedCluster planted_cluster() {
+  PlantedCluster c{test::make_grid(60, 60, 1.0, 1.0), {}, {}, {}, {}, {}, {}};
   FieldOptions o;
   o.cone_spacing = 0;
-  const CrossField field = compute_cross_field(mesh, face_normals(mesh), o);
-  // Three +1/4 within 0.5 s of each other, their -1/4 partners far from them and from each other.
-  std::vector<int> p = field.period_jump;
+  c.field = compute_cross_field(c.mesh, face_normals(c.mesh), o);
+  c.p = c.field.period_jump;
   const double cluster[3][2] = {{0.5, 0.5}, {0.55, 0.5}, {0.5, 0.55}};
   const double partner[3][2] = {{0.2, 0.2}, {0.8, 0.2}, {0.2, 0.8}};
   for (int k = 0; k < 3; ++k)
-    plant_pair(mesh, p, nearest_vertex(mesh, cluster[k][0], cluster[k][1]), nearest_vertex(mesh, partner[k][0], partner[k][1]));
-  const Eigen::VectorXd kappa = transport_angles(mesh, field.normals, field.reference);
-  Eigen::VectorXd theta = smoothest_angles(mesh, kappa, field.constrained, field.theta, p);
-  const Eigen::VectorXd K = gaussian_curvature(mesh, field.normals);
-  std::vector<int> q = vertex_indices(mesh, field.normals, field.reference, theta, kappa, p, K).quarters;
-  auto cones_of = [&](const std::vector<int>& quarters) {
-    std::vector<Singularity> c;
-    for (size_t v = 0; v < quarters.size(); ++v)
-      if (quarters[v]) c.push_back({int(v), quarters[v]});
-    return c;
-  };
+    plant_pair(c.mesh, c.p, nearest_vertex(c.mesh, cluster[k][0], cluster[k][1]),
+               nearest_vertex(c.mesh, partner[k][0], partner[k][1]));
+  c.kappa = transport_angles(c.mesh, c.field.normals, c.field.reference);
+  c.theta = smoothest_angles(c.mesh, c.kappa, c.field.constrained, c.field.theta, c.p);
+  c.K = gaussian_curvature(c.mesh, c.field.normals);
+  c.q = vertex_indices(c.mesh, c.field.normals, c.field.reference, c.theta, c.kappa, c.p, c.K).quarters;
+  return c;
+}
+
+std::vector<Singularity> cones_of(const std::vector<int>& quarters) {
+  std::vector<Singularity> c;
+  for (size_t v = 0; v < quarters.size(); ++v)
+    if (quarters[v]) c.push_back({int(v), quarters[v]});
+  return c;
+}
+
+TEST(ConeSpacing, ClusterOfThreeIsSpreadToTheSpacing) {
+  PlantedCluster planted = planted_cluster();
+  auto& [mesh, field, p, kappa, theta, K, q] = planted;
+  const double s = planted_spacing;
   ASSERT_EQ(cones_of(q).size(), 10u) << "four corners, three +1/4, three -1/4";
   ASSERT_GT(nearest_cone_distances(mesh, cones_of(q), s, s).below, 0);
 
@@ -199,26 +218,9 @@ TEST(ConeSpacing, CubeCornersCloserThanTheThresholdAreForced) {
 TEST(ConeSpacing, UnforcedConesOnAFlatSquareAreMovedApart) {
   // Three +1/4 planted within 0.5 s on a flat square (no curvature there): every close pair is
   // unforced, and with the spreading off the unforced move alone takes them one spacing apart.
-  const TriMesh mesh = test::make_grid(60, 60, 1.0, 1.0);
-  const double s = 0.2;
-  FieldOptions o;
-  o.cone_spacing = 0;
-  const CrossField field = compute_cross_field(mesh, face_normals(mesh), o);
-  std::vector<int> p = field.period_jump;
-  const double cluster[3][2] = {{0.5, 0.5}, {0.55, 0.5}, {0.5, 0.55}};
-  const double partner[3][2] = {{0.2, 0.2}, {0.8, 0.2}, {0.2, 0.8}};
-  for (int k = 0; k < 3; ++k)
-    plant_pair(mesh, p, nearest_vertex(mesh, cluster[k][0], cluster[k][1]), nearest_vertex(mesh, partner[k][0], partner[k][1]));
-  const Eigen::VectorXd kappa = transport_angles(mesh, field.normals, field.reference);
-  Eigen::VectorXd theta = smoothest_angles(mesh, kappa, field.constrained, field.theta, p);
-  const Eigen::VectorXd K = gaussian_curvature(mesh, field.normals);
-  std::vector<int> q = vertex_indices(mesh, field.normals, field.reference, theta, kappa, p, K).quarters;
-  auto cones_of = [&](const std::vector<int>& quarters) {
-    std::vector<Singularity> c;
-    for (size_t v = 0; v < quarters.size(); ++v)
-      if (quarters[v]) c.push_back({int(v), quarters[v]});
-    return c;
-  };
+  PlantedCluster planted = planted_cluster();
+  auto& [mesh, field, p, kappa, theta, K, q] = planted;
+  const double s = planted_spacing;
   const std::vector<ClosePair> before = close_cone_pairs(mesh, K, cones_of(q), s, s);
   ASSERT_FALSE(before.empty());
   for (const ClosePair& c : before) EXPECT_FALSE(c.forced) << "flat: no curvature holds the cluster";
