@@ -236,13 +236,6 @@ int spread_crowded_cones(const TriMesh& mesh, const Eigen::VectorXd& kappa, cons
   return moved;
 }
 
-std::vector<Singularity> cones_of(const std::vector<int>& quarters) {
-  std::vector<Singularity> cones;
-  for (size_t v = 0; v < quarters.size(); ++v)
-    if (quarters[v] != 0) cones.push_back({static_cast<int>(v), quarters[v]});
-  return cones;
-}
-
 // Move the cone a to the nearest vertex (along passable edges, within the unforced reach) that
 // is at least one spacing from every other cone; false if no candidate passes the energy rule.
 bool move_cone_away(const TriMesh& mesh, const Eigen::VectorXd& kappa, const Eigen::VectorXd& weights,
@@ -347,6 +340,13 @@ NearestConeDistances nearest_cone_distances(const TriMesh& mesh, const std::vect
   const size_t m = nearest.size();
   out.median = m % 2 ? nearest[m / 2] : 0.5 * (nearest[m / 2 - 1] + nearest[m / 2]);
   return out;
+}
+
+std::vector<Singularity> cones_of(const std::vector<int>& quarters) {
+  std::vector<Singularity> cones;
+  for (size_t v = 0; v < quarters.size(); ++v)
+    if (quarters[v] != 0) cones.push_back({static_cast<int>(v), quarters[v]});
+  return cones;
 }
 
 bool curvature_forces(int cluster_quarters, double curvature_quarters) {

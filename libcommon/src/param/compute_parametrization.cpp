@@ -19,6 +19,7 @@
 #include "lq/param/rounding_folds.h"
 #include "lq/param/seamless_constraints.h"
 #include "lq/util/errors.h"
+#include "repair_region.h"
 
 namespace lq {
 namespace {
@@ -157,13 +158,6 @@ std::vector<int> feature_edge_indices(const TriMesh& mesh, const ParamOptions& o
 }
 
 //! Per-corner (u,v) of the copies' values in x.
-Eigen::MatrixXd corner_uv_of(const CutMesh& cut, const Eigen::VectorXd& x, Eigen::Index nf) {
-  Eigen::MatrixXd uv(nf, 6);
-  for (Eigen::Index f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) uv.block<1, 2>(f, 2 * k) = x.segment<2>(2 * cut.corner_copy[3 * f + k]).transpose();
-  return uv;
-}
-
 //! Everything the cut, the projection and the constraints give, shared by the later steps.
 struct MapSetup {
   Eigen::VectorXd S;
@@ -263,7 +257,7 @@ void solve_round(const TriMesh& mesh, const MapSetup& m, const ParamOptions& opt
   out.seconds_solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
   // The solver's energy omits the constant bᵀb of ‖Ax − b‖².
   out.relaxed_energy = out.res.relaxed_energy + E.b.squaredNorm();
-  out.uv = corner_uv_of(m.cut, out.res.x, Eigen::Index(mesh.n_faces()));
+  out.uv = repair::corner_uv(m.cut, out.res.x);
   if (!out.uv.allFinite()) throw SolverError("parametrization: the mixed-integer solve gave non-finite (u,v)");
   out.J = frame_jacobians(mesh, m.cross, m.S, out.uv);
 }
@@ -314,7 +308,7 @@ RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOption
   RepairStats repair_stats;
   report(progress, 0.95, "param: injectivity repair");
   RepairOptions ro = options.repair_options;
-  ro.vertex_quarters = m.quarters;
+  if (ro.reject_branch_points) ro.vertex_quarters = m.quarters;  // only the branch-point check reads them
   ro.boundary_aligned = options.align_boundary;
   const double before = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   if (options.repair_time_fraction > 0)
@@ -323,7 +317,7 @@ RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOption
   fixed.insert(fixed.end(), m.sc.integer_coordinates.begin(), m.sc.integer_coordinates.end());
   for (Eigen::Index i = 2 * m.cut.copies(); i < m.sc.n_variables; ++i) fixed.push_back(int(i));
   map.res.x = repair_injectivity(mesh, m.cut, m.cross, m.S, m.sc.C, m.sc.d, fixed, map.res.x, ro, &repair_stats);
-  map.uv = corner_uv_of(m.cut, map.res.x, Eigen::Index(mesh.n_faces()));
+  map.uv = repair::corner_uv(m.cut, map.res.x);
   map.J = frame_jacobians(mesh, m.cross, m.S, map.uv);
   map.branch_vertices = -1;
   if (options.branch_points_invalid && repair_stats.accepted &&

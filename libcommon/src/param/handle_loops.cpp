@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <queue>
 #include <utility>
+
+#include "lq/util/union_find.h"
 
 namespace lq {
 namespace {
@@ -20,23 +21,19 @@ std::vector<Mask> generator_masks(const TriMesh& mesh) {
   std::vector<char> in_tree(ne, 0), in_cotree(ne, 0);
   // The primal tree takes the boundary edges first (all but one per boundary loop): then the
   // edges left beside the two trees are the 2g handle generators, none around a hole.
-  std::vector<int> root(nv);
-  for (int v = 0; v < nv; ++v) root[v] = v;
-  std::function<int(int)> find = [&](int v) { return root[v] == v ? v : root[v] = find(root[v]); };
+  UnionFind components(nv);
   for (int pass = 0; pass < 2; ++pass)
     for (auto e : mesh.edges()) {
       if (mesh.is_boundary(e) != (pass == 0)) continue;
       const auto h = mesh.halfedge_handle(e, 0);
-      const int a = find(mesh.from_vertex_handle(h).idx()), b = find(mesh.to_vertex_handle(h).idx());
-      if (a == b) continue;
-      root[a] = b;
-      in_tree[e.idx()] = 1;
+      if (components.unite(mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx())) in_tree[e.idx()] = 1;
     }
-  std::vector<int> parent_edge(nv, -1);
-  std::vector<char> seen(nv, 0);
+  // The primal tree rooted per component: each vertex's parent, the edge to it, and its depth
+  // (to walk two tree paths to their meeting point).
+  std::vector<int> parent_edge(nv, -1), parent_vertex(nv, -1), depth(nv, -1);
   for (int start = 0; start < nv; ++start) {
-    if (seen[start]) continue;
-    seen[start] = 1;
+    if (depth[start] >= 0) continue;
+    depth[start] = 0;
     std::queue<int> q;
     q.push(start);
     while (!q.empty()) {
@@ -44,8 +41,9 @@ std::vector<Mask> generator_masks(const TriMesh& mesh) {
       q.pop();
       for (auto h : mesh.voh_range(v)) {
         const int w = mesh.to_vertex_handle(h).idx();
-        if (seen[w] || !in_tree[mesh.edge_handle(h).idx()]) continue;
-        seen[w] = 1;
+        if (depth[w] >= 0 || !in_tree[mesh.edge_handle(h).idx()]) continue;
+        depth[w] = depth[v.idx()] + 1;
+        parent_vertex[w] = v.idx();
         parent_edge[w] = mesh.edge_handle(h).idx();
         q.push(w);
       }
@@ -71,28 +69,6 @@ std::vector<Mask> generator_masks(const TriMesh& mesh) {
       }
     }
   }
-  // Depth of each vertex in the primal tree, to walk two tree paths to their meeting point.
-  std::vector<int> depth(nv, -1);
-  std::function<int(int)> depth_of = [&](int v) {
-    if (depth[v] >= 0) return depth[v];
-    int d = 0, w = v;
-    std::vector<int> chain;
-    while (depth[w] < 0 && parent_edge[w] >= 0) {
-      chain.push_back(w);
-      const auto h = mesh.halfedge_handle(EdgeHandle(parent_edge[w]), 0);
-      const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
-      w = a == w ? b : a;
-    }
-    d = depth[w] >= 0 ? depth[w] : 0;
-    depth[w] = d;
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) depth[*it] = ++d;
-    return depth[v];
-  };
-  auto up = [&](int v) {
-    const auto h = mesh.halfedge_handle(EdgeHandle(parent_edge[v]), 0);
-    const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
-    return a == v ? b : a;
-  };
   std::vector<Mask> mask(ne, 0);
   int bit = 0;
   for (int e = 0; e < ne && bit < 64; ++e) {
@@ -102,9 +78,9 @@ std::vector<Mask> generator_masks(const TriMesh& mesh) {
     const auto h = mesh.halfedge_handle(EdgeHandle(e), 0);
     int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
     while (a != b) {
-      if (depth_of(a) < depth_of(b)) std::swap(a, b);
+      if (depth[a] < depth[b]) std::swap(a, b);
       mask[parent_edge[a]] ^= m;
-      a = up(a);
+      a = parent_vertex[a];
     }
   }
   return mask;

@@ -175,7 +175,7 @@ double ReducedUntangling::energy(const Eigen::VectorXd& y, double epsilon, doubl
   double E = 0;
   for (size_t k = 0; k < face_.size(); ++k) {
     const Eigen::Vector4d j = G_[k] * corner_values(xl, k);
-    const double r = keeps_frame_[k] ? rotation : 0.0;
+    const double r = keeps_frame_[k] && rotation > 0 ? rotation : 0.0;  // as assemble() adds it
     E += w_[k] * (untangling_energy(j, lambda, epsilon) + r * (j - kIdentity).squaredNorm());
   }
   return E;

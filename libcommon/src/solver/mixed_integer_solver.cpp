@@ -209,6 +209,22 @@ struct RoundingState {
   bool y_exact = true;  // y solves the pinned system exactly (no pending change)
 };
 
+// The largest |A_ij|: with |b| and |y| it scales the residual tests of a solution given or refined.
+double max_abs_coefficient(const SpMat& A) {
+  double a_max = 0;
+  for (int e = 0; e < A.nonZeros(); ++e) a_max = std::max(a_max, std::abs(A.valuePtr()[e]));
+  return a_max;
+}
+
+// b - A y with the pinned rows zeroed: the reduced gradient on the free variables.
+Eigen::VectorXd free_residual(const SpMat& A, const Eigen::VectorXd& b, const Eigen::VectorXd& y,
+                              const detail::PinnedSystem& sys) {
+  Eigen::VectorXd r = b - A * y;
+  for (int j = 0; j < r.size(); ++j)
+    if (sys.fixed(j)) r[j] = 0.0;
+  return r;
+}
+
 // Takes the caller's relaxed optimum x as the start when it checks out: x = P y + q and the
 // reduced gradient A y - b of the free variables vanish to round-off.
 bool take_relaxed(const Eigen::VectorXd& x, const ReducedProblem& rp, RoundingState& s) {
@@ -218,12 +234,8 @@ bool take_relaxed(const Eigen::VectorXd& x, const ReducedProblem& rp, RoundingSt
   for (int j = 0; j < nr; ++j) y[j] = s.sys.fixed(j) ? 0.0 : x[rp.el.free_variables[j]];
   const double x_scale = x.lpNorm<Eigen::Infinity>() + 1e-300;
   if ((rp.el.P * y + rp.el.q - x).lpNorm<Eigen::Infinity>() > 1e-12 * x_scale) return false;
-  Eigen::VectorXd r = rp.b - rp.A * y;
-  for (int j = 0; j < nr; ++j)
-    if (s.sys.fixed(j)) r[j] = 0.0;
-  double a_max = 0;
-  for (int e = 0; e < rp.A.nonZeros(); ++e) a_max = std::max(a_max, std::abs(rp.A.valuePtr()[e]));
-  if (!(r.norm() <= 1e-12 * (rp.b.norm() + a_max * y.norm()) + 1e-300)) return false;
+  const Eigen::VectorXd r = free_residual(rp.A, rp.b, y, s.sys);
+  if (!(r.norm() <= 1e-12 * (rp.b.norm() + max_abs_coefficient(rp.A) * y.norm()) + 1e-300)) return false;
   s.y = std::move(y);
   s.y_exact = true;
   return true;
@@ -563,12 +575,9 @@ class FinalFromDenseFactor {
     const int n = s.reduced_size();
     Eigen::VectorXd y = y0_;
     for (int j : open_) y[j] = s.y[j];
-    double a_max = 0;
-    for (int e = 0; e < A.nonZeros(); ++e) a_max = std::max(a_max, std::abs(A.valuePtr()[e]));
+    const double a_max = max_abs_coefficient(A);
     auto residual = [&](Eigen::VectorXd& r) {
-      r = b - A * y;
-      for (int j = 0; j < n; ++j)
-        if (s.sys.fixed(j)) r[j] = 0.0;
+      r = free_residual(A, b, y, s.sys);
       return r.norm();
     };
     Eigen::VectorXd r, e = Eigen::VectorXd::Zero(n), mu(open_.size());

@@ -152,13 +152,6 @@ PlantedCluster planted_cluster() {
   return c;
 }
 
-std::vector<Singularity> cones_of(const std::vector<int>& quarters) {
-  std::vector<Singularity> c;
-  for (size_t v = 0; v < quarters.size(); ++v)
-    if (quarters[v]) c.push_back({int(v), quarters[v]});
-  return c;
-}
-
 TEST(ConeSpacing, ClusterOfThreeIsSpreadToTheSpacing) {
   PlantedCluster planted = planted_cluster();
   auto& [mesh, field, p, kappa, theta, K, q] = planted;

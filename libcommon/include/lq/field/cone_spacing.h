@@ -98,6 +98,9 @@ struct ClosePair {
   bool forced = false;
 };
 
+//! \brief The cones of a vertex index field (#V quarter turns), in vertex order.
+std::vector<Singularity> cones_of(const std::vector<int>& quarters);
+
 //! \brief True when the curvature of a neighbourhood covers its cones' index (ClosePair).
 bool curvature_forces(int cluster_quarters, double curvature_quarters);
 
