@@ -52,13 +52,14 @@ int main(int argc, char** argv) {
 
     ctx.current_file = input;
     const formats::InputMesh in = formats::read_mesh(input, {}, ctx.warning_sink());
-    const LaplacianSmoothingResult r = laplacian_smoothing(in.mesh, options, ctx.progress());
+    LaplacianSmoothingStats r;
+    const Eigen::MatrixX3d positions = laplacian_smoothing(in.mesh, options, ctx.progress(), &r);
 
     const std::string weights = cli::name_of(weight_names(), options.weights);
     const std::string comment = "lq-smooth " + std::to_string(options.iterations) + " iterations, " + weights +
                                 " weights, lambda " + std::to_string(options.lambda) + ", from " + input;
     formats::AtomicFile file(output);
-    file.write(formats::triangle_mesh_bytes(r.positions, face_indices(in.mesh), format, ascii, comment));
+    file.write(formats::triangle_mesh_bytes(positions, face_indices(in.mesh), format, ascii, comment));
     file.commit();
     ctx.info(std::to_string(r.iterations) + " iterations (" + weights + "), " + std::to_string(r.fixed_vertices) +
              " boundary vertices fixed, mean displacement " + std::to_string(r.mean_displacement) + ", max " +

@@ -64,8 +64,8 @@ void cotan_weights(const Topology& t, const Eigen::MatrixX3d& X, std::vector<dou
 
 }  // namespace
 
-LaplacianSmoothingResult laplacian_smoothing(const TriMesh& mesh, const LaplacianSmoothingOptions& options,
-                                             const Progress& progress) {
+Eigen::MatrixX3d laplacian_smoothing(const TriMesh& mesh, const LaplacianSmoothingOptions& options,
+                                     const Progress& progress, LaplacianSmoothingStats* stats) {
   if (options.iterations < 0) throw InputError("smoothing iterations must be >= 0");
   if (!(options.lambda > 0 && options.lambda <= 1)) throw InputError("smoothing step lambda must be in (0, 1]");
   if (mesh.n_faces() == 0) throw InputError("mesh has no faces");
@@ -109,15 +109,15 @@ LaplacianSmoothingResult laplacian_smoothing(const TriMesh& mesh, const Laplacia
     report(progress, double(it + 1) / options.iterations, "smoothing");
   }
 
-  LaplacianSmoothingResult r;
-  r.iterations = options.iterations;
-  r.fixed_vertices = int(std::count(t.fixed.begin(), t.fixed.end(), 1));
-  const Eigen::VectorXd d = (X - X0).rowwise().norm();
-  r.max_displacement = nv ? d.maxCoeff() : 0.0;
-  r.mean_displacement = nv ? d.mean() : 0.0;
-  r.positions = std::move(X);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return r;
+  if (stats) {
+    stats->iterations = options.iterations;
+    stats->fixed_vertices = int(std::count(t.fixed.begin(), t.fixed.end(), 1));
+    const Eigen::VectorXd d = (X - X0).rowwise().norm();
+    stats->max_displacement = nv ? d.maxCoeff() : 0.0;
+    stats->mean_displacement = nv ? d.mean() : 0.0;
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return X;
 }
 
 }  // namespace lq

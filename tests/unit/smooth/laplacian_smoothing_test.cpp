@@ -37,6 +37,18 @@ double mean_radial_deviation(const TriMesh& mesh, const Eigen::MatrixX3d& X) {
   return sum / mesh.n_faces();
 }
 
+// The positions and the figures of one run, as the tests read them.
+struct Smoothed {
+  Eigen::MatrixX3d positions;
+  LaplacianSmoothingStats stats;
+};
+
+Smoothed smooth(const TriMesh& mesh, const LaplacianSmoothingOptions& options) {
+  Smoothed s;
+  s.positions = laplacian_smoothing(mesh, options, {}, &s.stats);
+  return s;
+}
+
 Eigen::MatrixX3d positions(const TriMesh& mesh) {
   Eigen::MatrixX3d X(mesh.n_vertices(), 3);
   for (const auto v : mesh.vertices()) X.row(v.idx()) = to_eigen(mesh.point(v)).transpose();
@@ -45,10 +57,10 @@ Eigen::MatrixX3d positions(const TriMesh& mesh) {
 
 TEST(LaplacianSmoothing, ZeroIterationsReturnsTheInput) {
   const TriMesh mesh = test::make_icosphere(2);
-  const auto r = laplacian_smoothing(mesh, opts(0));
+  const auto r = smooth(mesh, opts(0));
   EXPECT_EQ(r.positions, positions(mesh));
-  EXPECT_EQ(r.iterations, 0);
-  EXPECT_EQ(r.max_displacement, 0.0);
+  EXPECT_EQ(r.stats.iterations, 0);
+  EXPECT_EQ(r.stats.max_displacement, 0.0);
 }
 
 // Known answer: one uniform step with λ = 0.5 moves an interior grid vertex halfway to the mean of
@@ -67,7 +79,7 @@ TEST(LaplacianSmoothing, OneUniformStepMovesHalfwayToTheNeighbourMean) {
     ++n;
   }
   mean /= n;
-  const auto r = laplacian_smoothing(mesh, opts(1));
+  const auto r = smooth(mesh, opts(1));
   const Eigen::Vector3d expected = 0.5 * (Eigen::Vector3d(2, 2, 1) + mean);
   EXPECT_NEAR((Eigen::Vector3d(r.positions.row(centre.idx())) - expected).norm(), 0, 1e-14)
       << "centre vertex moved to " << r.positions.row(centre.idx());
@@ -88,10 +100,10 @@ TEST(LaplacianSmoothing, PlaneStaysAPlane) {
   for (const auto v : mesh.vertices())
     if (!mesh.is_boundary(v)) mesh.point(v) += OpenMesh::Vec3d(jitter(rng), jitter(rng), 0);
   for (const Weights w : {Weights::Uniform, Weights::Cotan}) {
-    const auto r = laplacian_smoothing(mesh, opts(50, w));
+    const auto r = smooth(mesh, opts(50, w));
     const char* name = w == Weights::Uniform ? "uniform" : "cotan";
     EXPECT_LT(r.positions.col(2).cwiseAbs().maxCoeff(), 1e-15) << name << ": left the plane z = 0";
-    EXPECT_GT(r.max_displacement, 1e-3) << name << ": interior jitter was not smoothed at all";
+    EXPECT_GT(r.stats.max_displacement, 1e-3) << name << ": interior jitter was not smoothed at all";
     EXPECT_LE(r.positions.col(0).maxCoeff(), 1.2 + 1e-15) << name;
     EXPECT_GE(r.positions.col(0).minCoeff(), -1e-15) << name;
   }
@@ -101,8 +113,8 @@ TEST(LaplacianSmoothing, PlaneStaysAPlane) {
 // (linear) embedding vanishes, whatever the triangle shapes.
 TEST(LaplacianSmoothing, CotanFixesALinearEmbedding) {
   TriMesh mesh = test::make_grid(6, 6, 3.0, 1.0);  // non-square cells, still a linear map of a square grid
-  const auto r = laplacian_smoothing(mesh, opts(20, Weights::Cotan));
-  EXPECT_LT(r.max_displacement, 1e-12);
+  const auto r = smooth(mesh, opts(20, Weights::Cotan));
+  EXPECT_LT(r.stats.max_displacement, 1e-12);
 }
 
 TEST(LaplacianSmoothing, NoisySphereNormalDeviationFallsWithIterations) {
@@ -113,7 +125,7 @@ TEST(LaplacianSmoothing, NoisySphereNormalDeviationFallsWithIterations) {
     double previous = mean_radial_deviation(mesh, positions(mesh));
     const double noisy = previous;
     for (int n : {1, 5, 30}) {
-      const auto r = laplacian_smoothing(mesh, opts(n, w));
+      const auto r = smooth(mesh, opts(n, w));
       const double d = mean_radial_deviation(mesh, r.positions);
       EXPECT_LT(d, previous) << name << ": " << n << " iterations did not reduce the normal deviation";
       previous = d;
@@ -127,7 +139,7 @@ TEST(LaplacianSmoothing, BoundaryVerticesStayFixed) {
   test::displace_randomly(mesh, 0.05, 5);
   const Eigen::MatrixX3d X0 = positions(mesh);
   for (const Weights w : {Weights::Uniform, Weights::Cotan}) {
-    const auto r = laplacian_smoothing(mesh, opts(40, w));
+    const auto r = smooth(mesh, opts(40, w));
     int boundary = 0;
     for (const auto v : mesh.vertices()) {
       if (!mesh.is_boundary(v)) continue;
@@ -135,13 +147,13 @@ TEST(LaplacianSmoothing, BoundaryVerticesStayFixed) {
       EXPECT_EQ(r.positions.row(v.idx()), X0.row(v.idx())) << "boundary vertex " << v.idx() << " moved";
     }
     EXPECT_EQ(boundary, 48);
-    EXPECT_EQ(r.fixed_vertices, 48);
-    EXPECT_GT(r.max_displacement, 1e-3);
+    EXPECT_EQ(r.stats.fixed_vertices, 48);
+    EXPECT_GT(r.stats.max_displacement, 1e-3);
   }
   LaplacianSmoothingOptions free = opts(5);
   free.fix_boundary = false;
-  const auto r = laplacian_smoothing(mesh, free);
-  EXPECT_EQ(r.fixed_vertices, 0);
+  const auto r = smooth(mesh, free);
+  EXPECT_EQ(r.stats.fixed_vertices, 0);
   double moved = 0;
   for (const auto v : mesh.vertices())
     if (mesh.is_boundary(v)) moved = std::max(moved, (r.positions.row(v.idx()) - X0.row(v.idx())).norm());
@@ -162,11 +174,28 @@ TEST(LaplacianSmoothing, IndependentOfVertexOrder) {
     for (const auto v : mesh.fv_range(f)) c.push_back(map[v.idx()]);
     reversed.add_face(c);
   }
-  const auto a = laplacian_smoothing(mesh, opts(10, Weights::Cotan));
-  const auto b = laplacian_smoothing(reversed, opts(10, Weights::Cotan));
+  const auto a = smooth(mesh, opts(10, Weights::Cotan));
+  const auto b = smooth(reversed, opts(10, Weights::Cotan));
   double diff = 0;
   for (int i = 0; i < nv; ++i) diff = std::max(diff, (a.positions.row(i) - b.positions.row(map[i].idx())).norm());
   EXPECT_LT(diff, 1e-12);
+}
+
+// The stats are optional (the other stages' convention: data returned, figures through a pointer)
+// and describe the positions returned: the displacements are those of the result from the input.
+TEST(LaplacianSmoothing, StatsAreOptionalAndDescribeTheReturnedPositions) {
+  TriMesh mesh = test::make_icosphere(2);
+  test::displace_randomly(mesh, 0.05, 4);
+  const Eigen::MatrixX3d without = laplacian_smoothing(mesh, opts(5, Weights::Cotan));
+  const Smoothed with = smooth(mesh, opts(5, Weights::Cotan));
+  EXPECT_EQ(without, with.positions);
+  const Eigen::VectorXd d = (with.positions - positions(mesh)).rowwise().norm();
+  EXPECT_EQ(with.stats.iterations, 5);
+  EXPECT_EQ(with.stats.fixed_vertices, 0) << "a closed surface has no boundary";
+  EXPECT_DOUBLE_EQ(with.stats.max_displacement, d.maxCoeff());
+  EXPECT_DOUBLE_EQ(with.stats.mean_displacement, d.mean());
+  EXPECT_GT(with.stats.mean_displacement, 0.0);
+  EXPECT_GE(with.stats.seconds, 0.0);
 }
 
 TEST(LaplacianSmoothing, RejectsBadParameters) {

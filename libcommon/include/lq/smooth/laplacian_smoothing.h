@@ -33,9 +33,8 @@ struct LaplacianSmoothingOptions {
   bool fix_boundary = true;          //!< keep boundary vertices where they are
 };
 
-//! \brief What laplacian_smoothing() produced.
-struct LaplacianSmoothingResult {
-  Eigen::MatrixX3d positions;   //!< #V by 3 smoothed vertex positions (model units), vertex order kept
+//! \brief Figures of a laplacian_smoothing() run (lq-smooth's report).
+struct LaplacianSmoothingStats {
   int iterations = 0;           //!< steps done
   int fixed_vertices = 0;       //!< vertices that were not moved (boundary)
   double max_displacement = 0;  //!< largest distance a vertex moved from its input position
@@ -47,11 +46,13 @@ struct LaplacianSmoothingResult {
 //! \param[in] mesh triangle mesh (connectivity and input positions); not modified.
 //! \param[in] options iterations, weights, step size, boundary handling.
 //! \param[in] progress reports after each iteration ("smoothing"); may cancel.
-//! \return the new positions; faces are unchanged (the caller writes them with mesh's faces).
+//! \param[out] stats optional figures of the run.
+//! \return #V by 3 smoothed vertex positions (model units), vertex order kept; faces are unchanged
+//!         (the caller writes them with mesh's faces).
 //! \pre mesh has at least one face.
 //! \throw InputError if iterations < 0, λ is not in (0, 1], or the mesh has no faces.
 //! \throw Cancelled if progress asked to stop.
-LaplacianSmoothingResult laplacian_smoothing(const TriMesh& mesh, const LaplacianSmoothingOptions& options,
-                                             const Progress& progress = {});
+Eigen::MatrixX3d laplacian_smoothing(const TriMesh& mesh, const LaplacianSmoothingOptions& options,
+                                     const Progress& progress = {}, LaplacianSmoothingStats* stats = nullptr);
 
 }  // namespace lq
