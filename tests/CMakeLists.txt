@@ -10,6 +10,11 @@ get_filename_component(LQ_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOL
 target_compile_definitions(lq_test_support PUBLIC
   LQ_SHARED_DATA="${LQ_SHARED_DATA}" LQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LQ_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+# A sanitizer build cannot run its tools under an address-space limit: the tests that use one
+# see LQ_SANITIZED (lq::test::sanitized_build()) and say what they check instead.
+if(LQ_SANITIZE)
+  target_compile_definitions(lq_test_support PUBLIC LQ_SANITIZED=1)
+endif()
 
 # lq-testmesh: the generated test surfaces as OBJ files, to rerun a validity test by hand.
 add_executable(lq-testmesh tools/testmesh.cpp)

@@ -99,13 +99,20 @@ TEST(PipelineLimits, ALimitThatIsNotANumberIsRefusedBeforeAnythingRuns) {
 TEST(PipelineLimits, WithinTheLimitsTheRunIsUnchangedAndRecordsTimeAndMemory) {
   const std::string dir = lq::test::temp_dir("limits-ok");
   const std::string in = lq::test::test_data(kMesh + ".off");
-  const auto r = run_command(make_cmd(dir, "IN=" + in + " RELAX=0 TIMEOUT=600 MEMORY=8G"));
+  // No tool of a sanitizer build runs under an address-space limit (lq::test::sanitized_build()).
+  const bool limited = !lq::test::sanitized_build();
+  if (!limited) lq::test::note_sanitized("the run has no MEMORY= limit; the time limit and the records are checked");
+  const auto r = run_command(make_cmd(dir, "IN=" + in + " RELAX=0 TIMEOUT=600" + std::string(limited ? " MEMORY=8G" : "")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir + "/out/" + kMesh + ".quads.obj"));
   for (const char* stage : {"normals", "field", "param", "extract"}) {
     const nlohmann::json rec = lq::test::read_json(dir + "/out/." + kMesh + "." + stage + ".run.json");
     EXPECT_EQ(rec["status"], "ok") << stage;
-    EXPECT_EQ(rec["memory_mb"], 8192) << stage;
+    EXPECT_EQ(rec["timeout_s"], 600.0) << stage;
+    if (limited)
+      EXPECT_EQ(rec["memory_mb"], 8192) << stage;
+    else
+      EXPECT_TRUE(rec["memory_mb"].is_null()) << stage;
     EXPECT_GT(rec["seconds"].get<double>(), 0.0) << stage;
   }
   // A changed limit is not a changed command: nothing re-runs.

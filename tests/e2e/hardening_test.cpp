@@ -222,11 +222,15 @@ TEST_F(Hardening, CorruptStagePlyCountsAndRowsAreRefused) {
       {text + "1 2 0 0\n", "after the last element"},
       {repeated, "both name the edge"},
   };
+  // The memory cap makes a reader that believed a count and allocated for it fail here instead of
+  // swapping the machine.
+  if (lq::test::sanitized_build())
+    lq::test::note_sanitized("lq-param runs under ASan's caps of 4000 MB per allocation and resident set, not ulimit -v");
   for (const auto& [bytes, message] : cases) {
     const std::string d = lq::test::temp_dir("harden");
     write_text(d + "/f.field.ply", bytes);
-    const auto r = run_command("bash -c 'ulimit -v 4000000; " + tool("lq-param") + " " + d + "/f.field.ply -o " + d +
-                               "/f.param.ply'");
+    const auto r = run_command("bash -c '" + lq::test::memory_cap(4000) + tool("lq-param") + " " + d + "/f.field.ply -o " +
+                               d + "/f.param.ply'");
     EXPECT_EQ(r.exit_code, 3) << message << ": " << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
     EXPECT_EQ(count_files(d), 1u);

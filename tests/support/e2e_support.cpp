@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <sstream>
 
@@ -66,6 +67,25 @@ DemoFieldStage demo_field_stage(const std::string& tag) {
 CommandResult param_stage(const std::string& stem, const std::string& variant, const std::string& flags) {
   const std::string output = stem + (variant.empty() ? "" : "." + variant) + ".param.ply";
   return run_command(tool_path("lq-param") + " -q " + stem + ".field.ply -o " + output + " " + flags);
+}
+
+bool sanitized_build() {
+#ifdef LQ_SANITIZED
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::string memory_cap(int megabytes) {
+  const std::string mb = std::to_string(megabytes);
+  if (!sanitized_build()) return "ulimit -v " + mb + "000; ";
+  return "export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=" + mb + ":hard_rss_limit_mb=" + mb +
+         "; ";
+}
+
+void note_sanitized(const std::string& what) {
+  std::cout << "[   NOTE   ] sanitizer build: " << what << std::endl;
 }
 
 }  // namespace lq::test

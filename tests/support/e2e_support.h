@@ -37,4 +37,16 @@ DemoFieldStage demo_field_stage(const std::string& tag);
 //! STEM.param.ply when `variant` is empty) and its sidecar.
 CommandResult param_stage(const std::string& stem, const std::string& variant, const std::string& flags = "");
 
+//! \brief True in a sanitizer build (LQ_SANITIZE=ON): AddressSanitizer reserves terabytes of
+//! address space for its shadow memory when a program starts, so no tool of that build can run
+//! under an address-space limit (ulimit -v, Makefile.pipeline's MEMORY=).
+bool sanitized_build();
+//! \brief Shell words (for `bash -c`) that cap the memory of the commands after them at
+//! `megabytes`: `ulimit -v` in a normal build; in a sanitizer build, where that cannot run,
+//! ASan's own caps (no single allocation and no resident set above `megabytes`), so that the
+//! guard against a huge allocation stays.
+std::string memory_cap(int megabytes);
+//! \brief Print, in the test's output, what a sanitizer build does not check (never silent).
+void note_sanitized(const std::string& what);
+
 }  // namespace lq::test
