@@ -43,6 +43,11 @@ void ToolContext::warn(const std::string& message) {
   if (!quiet) std::cerr << tool_ << ": warning: " << message << "\n";
 }
 
+void ToolContext::warn_result(const std::string& message) {
+  warnings_.push_back(message);
+  std::cerr << tool_ << ": warning: " << message << "\n";
+}
+
 WarningSink ToolContext::warning_sink() {
   return [this](const std::string& m) { warn(m); };
 }

@@ -41,6 +41,9 @@ class ToolContext {
   void info(const std::string& message) const;
   //! \brief A warning on stderr (not with -q), also kept for the sidecar.
   void warn(const std::string& message);
+  //! \brief A sign of a broken result that the run's own figures show: on stderr even with -q
+  //! (exit 0 would hide it), also kept for the sidecar.
+  void warn_result(const std::string& message);
   const std::vector<std::string>& warnings() const { return warnings_; }
   WarningSink warning_sink();
   //! \brief The progress sink: a redrawn line on a TTY, one line per phase otherwise; none with -q.

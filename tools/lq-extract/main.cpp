@@ -2,7 +2,6 @@
 // per-corner texture coordinates in grid units), writes NAME.quads.obj, NAME.quads.ply and
 // NAME.quads.json (the quality figures).
 #include <chrono>
-#include <iostream>
 
 #include "cli/run_tool.h"
 #include "load_parametrization.h"
@@ -106,13 +105,11 @@ void run(ExtractCli& c, cli::ToolContext& ctx) {
   const std::vector<std::string> verdict = extraction_warnings(
       stats, {int(quads.faces.size()), q.other_faces, q.output.boundary_edges, q.output.manifold, q.input.genus,
               q.output.genus, q.input.closed});
-  for (const auto& w : verdict) std::cerr << "lq-extract: warning: " << w << "\n";  // also with -q
+  for (const auto& w : verdict) ctx.warn_result(w);
 
   const nlohmann::json side = quads_sidecar(c, in, quads, stats, quality, verdict, ctx);
-  std::vector<std::string> warnings = ctx.warnings();
-  warnings.insert(warnings.end(), verdict.begin(), verdict.end());
   formats::write_quads_stage(c.output, quads, side, c.ascii,
-                             "lodquad lq-extract " + std::string(LQ_VERSION) + " from " + c.input, warnings);
+                             "lodquad lq-extract " + std::string(LQ_VERSION) + " from " + c.input, ctx.warnings());
   ctx.info(std::to_string(q.quads) + " quads, " + std::to_string(q.other_faces) + " other faces, genus " +
            std::to_string(q.input.genus) + " -> " + std::to_string(q.output.genus) + ", " +
            std::to_string(q.output.irregular_vertices) + " irregular vertices, " + std::to_string(stats.seconds) +

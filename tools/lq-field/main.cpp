@@ -185,10 +185,7 @@ void run(FieldCli& c, lq::cli::ToolContext& ctx) {
   side["stats"] = formats::field_stats_json(stats);
   side["stats"]["singularities"] = formats::singularities_json(mesh, field);
   const std::vector<std::string> problems = field_problems(stats);
-  for (const std::string& m : problems) {
-    if (ctx.quiet) std::cerr << "lq-field: warning: " << m << "\n";  // a broken result says so even with -q
-    ctx.warn(m);
-  }
+  for (const std::string& m : problems) ctx.warn_result(m);
   side["stats"]["warnings"] = problems;
   if (index_mismatch)
     ctx.warn("index sum " + std::to_string(stats.index_sum_quarters / 4.0) + " differs from χ = " +

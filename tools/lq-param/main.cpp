@@ -2,7 +2,6 @@
 // NAME.param.ply (+ per-corner uv, flipped flags, seams) and NAME.param.json.
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 
 #include "cli/option_names.h"
 #include "cli/run_tool.h"
@@ -143,8 +142,7 @@ void run(ParamCli& c, cli::ToolContext& ctx) {
   side["stats"]["feature_edges_given"] = features_given;
   side["stats"]["feature_edges_kept"] = options.feature_edges.size();
   side["stats"]["feature_fold_retries"] = solved.fold_retries;
-  // A broken result is said even with -q: the figures prove it, and exit 0 would hide it.
-  for (const std::string& w : stats.warnings) std::cerr << ctx.tool() << ": warning: " << w << "\n";
+  for (const std::string& w : stats.warnings) ctx.warn_result(w);
   formats::write_stage(c.output, file, side, c.ascii, ctx.warnings());
   ctx.info(std::to_string(stats.integer_variables) + " integer variables, " + std::to_string(stats.flipped) +
            " flipped (" + std::to_string(stats.flipped_intended) + " intended), residual " +
