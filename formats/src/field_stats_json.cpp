@@ -29,7 +29,7 @@ nlohmann::json field_stats_json(const FieldStats& st) {
           {"curvature_faces_small_patch", st.curvature_small_patch},
           {"feature_edges", st.feature_edges},
           {"feature_spurs_dropped", st.feature_spurs}, {"feature_spur_edges_dropped", st.feature_spur_edges},
-          {"feature_wedges_left", st.feature_wedges_left}, {"integer_variables", st.integer_variables},
+          {"feature_wedges_left", st.feature_wedges_left}, {"feature_spurs_trimmed", st.feature_spurs_trimmed}, {"integer_variables", st.integer_variables},
           {"fixed_jumps", st.fixed_jumps}, {"rounding_steps", st.rounding_steps},
           {"rounding_full_solves", st.rounding_full_solves},
           {"solver_iterations", st.solver_iterations}, {"energy", st.energy},

@@ -86,6 +86,11 @@ void add_options(CLI::App& app, FieldCli& c) {
                  "Leave free every connected patch of curvature-aligned faces smaller than this many (2σ)² "
                  "(about one grid cell at the default σ = s/2); 0 = keep them all")
       ->capture_default_str()->check(cli::non_negative());
+  app.add_option("--spur-keep-distance", a.spur_keep_distance,
+                 "Of a dangling feature branch meeting another feature in a wedge under 45°, drop only the part "
+                 "within this many 2σ (about s at the default σ = s/2) of the other branch and keep the rest if "
+                 "at least that long; 0 = drop the whole branch")
+      ->capture_default_str()->check(cli::non_negative());
   app.add_option("--curvature-radius", a.curvature_radius,
                  "Shape operator neighbourhood radius, model units (default 2σ, the normal filter's ball; 0 = one ring)")->check(cli::non_negative());
   app.add_option("--boundary-sigma", options.boundary_sigma,
@@ -154,6 +159,7 @@ nlohmann::json field_parameters(const FieldCli& c, const nlohmann::json& up) {
                      {"min_curvature", a.min_curvature}, {"curvature_radius", a.curvature_radius},
                      {"curvature_yield_deg", a.curvature_yield_deg},
                      {"curvature_min_patch", a.curvature_min_patch},
+                     {"feature_spur_keep_distance", a.spur_keep_distance},
                      {"boundary_alignment", !c.no_boundary}, {"solver", to_string(options.solver)},
                      {"round_per_step", options.rounding.variables_per_step},
                      {"multiple_rounding", options.rounding.multiple_rounding_threshold}, {"sigma", c.sigma},

@@ -143,6 +143,8 @@ void run(ParamCli& c, cli::ToolContext& ctx) {
   side["stats"]["feature_edges_given"] = features_given;
   side["stats"]["feature_edges_kept"] = options.feature_edges.size();
   side["stats"]["feature_fold_retries"] = solved.fold_retries;
+  side["stats"]["feature_fold_aware_tried"] = solved.fold_aware_tried;
+  side["stats"]["feature_rounding_fold_aware"] = solved.rounded_fold_aware;
   // A broken result is said even with -q: the figures prove it, and exit 0 would hide it.
   for (const std::string& w : stats.warnings) std::cerr << ctx.tool() << ": warning: " << w << "\n";
   formats::write_stage(c.output, file, side, c.ascii, ctx.warnings());

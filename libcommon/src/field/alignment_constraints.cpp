@@ -45,15 +45,18 @@ void check_options(const AlignmentOptions& options) {
     throw InputError("min curvature must be finite and >= 0");
   if (!(options.curvature_yield_deg >= 0) || !std::isfinite(options.curvature_yield_deg))
     throw InputError("curvature yield angle must be finite and >= 0");
+  if (!(options.spur_keep_distance >= 0) || !std::isfinite(options.spur_keep_distance))
+    throw InputError("feature spur keep distance must be finite and >= 0");
 }
 
 // The feature edges (detected or given), without the spurs no map keeps as iso-lines.
-void mark_features(const TriMesh& mesh, const AlignmentOptions& options, bool features, AlignmentConstraints& out) {
+void mark_features(const TriMesh& mesh, const AlignmentOptions& options, double sigma, bool features,
+                   AlignmentConstraints& out) {
   if (features) {
     out.feature_edge = options.feature_edges.empty()
                            ? sharp_edges(mesh, options.feature_angle_deg)
                            : edges_from_vertex_pairs(mesh, options.feature_edges);
-    out.spurs = drop_feature_spurs(mesh, out.feature_edge);
+    out.spurs = drop_feature_spurs(mesh, out.feature_edge, 45.0, options.spur_keep_distance * 2 * sigma);
   } else if (!options.feature_edges.empty()) {
     edges_from_vertex_pairs(mesh, options.feature_edges);  // still validate what the user gave
   }
@@ -185,7 +188,7 @@ AlignmentConstraints alignment_constraints(const TriMesh& mesh, const Eigen::Mat
   out.feature_edge.assign(mesh.n_edges(), 0);
   const bool features = options.mode == FieldAlignment::Features || options.mode == FieldAlignment::Both;
   const bool curvature = options.mode == FieldAlignment::Curvature || options.mode == FieldAlignment::Both;
-  mark_features(mesh, options, features, out);
+  mark_features(mesh, options, sigma, features, out);
   constrain_by_edges(mesh, normals, reference, options, boundary_rotation, out);
   if (curvature) constrain_by_curvature(mesh, normals, reference, options, sigma, progress, out);
   return out;

@@ -84,6 +84,7 @@ void record_alignment(const AlignmentConstraints& align, FieldStats& st) {
   st.feature_spurs = align.spurs.spurs;
   st.feature_spur_edges = align.spurs.edges_dropped;
   st.feature_wedges_left = align.spurs.wedges_left;
+  st.feature_spurs_trimmed = align.spurs.trimmed;
 }
 
 // The angles and period jumps of the field by the chosen solver.

@@ -1,5 +1,6 @@
 #include "lq/field/feature_edges.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -85,6 +86,7 @@ int feature_degree(const TriMesh& mesh, const std::vector<char>& flags, VertexHa
 // whether the walk ends at a free end (feature degree 1).
 struct Branch {
   std::vector<int> edges;
+  std::vector<int> ends;  // the far vertex of each edge, in walking order
   double length = 0;
   bool dangling = false;
 };
@@ -96,6 +98,7 @@ Branch walk_branch(const TriMesh& mesh, const std::vector<char>& flags, Halfedge
     b.edges.push_back(mesh.edge_handle(h).idx());
     b.length += mesh.calc_edge_length(h);
     const VertexHandle w = mesh.to_vertex_handle(h);
+    b.ends.push_back(w.idx());
     const int d = feature_degree(mesh, flags, w);
     if (w == start || d != 2) {
       b.dangling = d == 1;
@@ -116,8 +119,30 @@ double corner_angle(const TriMesh& mesh, HalfedgeHandle h) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-// One pass: drop the shorter dangling branch of every acute wedge found; returns the spurs dropped.
-int drop_pass(const TriMesh& mesh, std::vector<char>& flags, double min_sector, FeatureSpurs& out) {
+// How many edges of the dangling branch `drop`, counted from the wedge, go: those up to the first
+// vertex at least keep_distance from every vertex of the other branch `other` (beyond it the two
+// are apart by a grid cell, and the rest can be an iso-line of its own), or all of them when the
+// rest would be shorter than keep_distance or keep_distance is 0.
+size_t edges_to_drop(const TriMesh& mesh, const Branch& drop, const Branch& other, VertexHandle apex,
+                     double keep_distance) {
+  if (!(keep_distance > 0)) return drop.edges.size();
+  std::vector<Eigen::Vector3d> partner{to_eigen(mesh.point(apex))};
+  for (int w : other.ends) partner.push_back(to_eigen(mesh.point(VertexHandle(w))));
+  double rest = drop.length;
+  for (size_t k = 0; k < drop.edges.size(); ++k) {
+    rest -= mesh.calc_edge_length(EdgeHandle(drop.edges[k]));
+    const Eigen::Vector3d p = to_eigen(mesh.point(VertexHandle(drop.ends[k])));
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& q : partner) nearest = std::min(nearest, (p - q).norm());
+    if (nearest >= keep_distance) return rest >= keep_distance ? k + 1 : drop.edges.size();
+  }
+  return drop.edges.size();
+}
+
+// One pass: drop (or trim) the shorter dangling branch of every acute wedge found; returns the
+// spurs dropped or trimmed.
+int drop_pass(const TriMesh& mesh, std::vector<char>& flags, double min_sector, double keep_distance,
+              FeatureSpurs& out) {
   int dropped = 0;
   out.wedges_left = 0;
   for (auto v : mesh.vertices()) {
@@ -143,8 +168,10 @@ int drop_pass(const TriMesh& mesh, std::vector<char>& flags, double min_sector, 
       if (a.dangling && (!b.dangling || a.length <= b.length)) drop = &a;
       else if (b.dangling) drop = &b;
       if (!drop) { ++out.wedges_left; continue; }
-      for (int e : drop->edges) flags[e] = 0;
-      out.edges_dropped += static_cast<int>(drop->edges.size());
+      const size_t n = edges_to_drop(mesh, *drop, drop == &a ? b : a, v, keep_distance);
+      for (size_t k = 0; k < n; ++k) flags[drop->edges[k]] = 0;
+      out.edges_dropped += static_cast<int>(n);
+      out.trimmed += n < drop->edges.size() ? 1 : 0;
       ++out.spurs;
       ++dropped;
       break;  // the fan's sectors changed
@@ -155,12 +182,15 @@ int drop_pass(const TriMesh& mesh, std::vector<char>& flags, double min_sector, 
 
 }  // namespace
 
-FeatureSpurs drop_feature_spurs(const TriMesh& mesh, std::vector<char>& flags, double min_sector_deg) {
+FeatureSpurs drop_feature_spurs(const TriMesh& mesh, std::vector<char>& flags, double min_sector_deg,
+                                double keep_distance) {
   if (!(min_sector_deg > 0 && min_sector_deg <= 90))
     throw InputError("feature wedge angle must be in (0, 90] degrees, got " + std::to_string(min_sector_deg));
+  if (!(keep_distance >= 0) || !std::isfinite(keep_distance))
+    throw InputError("feature spur keep distance must be finite and >= 0");
   FeatureSpurs out;
   const double min_sector = min_sector_deg * M_PI / 180.0;
-  for (size_t pass = 0; pass < mesh.n_edges() && drop_pass(mesh, flags, min_sector, out) > 0; ++pass) {}
+  for (size_t pass = 0; pass < mesh.n_edges() && drop_pass(mesh, flags, min_sector, keep_distance, out) > 0; ++pass) {}
   return out;
 }
 

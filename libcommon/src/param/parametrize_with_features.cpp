@@ -54,10 +54,9 @@ std::vector<char> vertices_of_folded_faces(const TriMesh& mesh, const std::vecto
   return out;
 }
 
-}  // namespace
-
-FeatureParametrization parametrize_with_features(const TriMesh& mesh, const CrossField& field,
-                                                 const ParamOptions& given, const Progress& progress) {
+//! The map with feature iso-lines: the consistent features, then the fold retries below.
+FeatureParametrization features_without_fold_chains(const TriMesh& mesh, const CrossField& field,
+                                                    const ParamOptions& given, const Progress& progress) {
   FeatureParametrization out = solve_keeping_consistent_features(mesh, field, given, progress);
 
   // A map that folds more than 1% of its faces around feature iso-lines is worth less than one
@@ -112,6 +111,47 @@ FeatureParametrization parametrize_with_features(const TriMesh& mesh, const Cros
     out.feature_edges = std::move(best.feature_edges);
   }
   return out;
+}
+
+//! True when map a is better than b: fewer unintended fold-overs, then more feature edges kept.
+bool better_map(const FeatureParametrization& a, const FeatureParametrization& b) {
+  if (a.stats.flipped_other != b.stats.flipped_other) return a.stats.flipped_other < b.stats.flipped_other;
+  return a.feature_edges.size() > b.feature_edges.size();
+}
+
+}  // namespace
+
+FeatureParametrization parametrize_with_features(const TriMesh& mesh, const CrossField& field,
+                                                 const ParamOptions& given, const Progress& progress) {
+  FeatureParametrization out = features_without_fold_chains(mesh, field, given, progress);
+  // Feature iso-lines are integer constraints the plain greedy rounding meets blindly: it rounds a
+  // seam's translation by its relaxed value and leaves the features' strip between two iso-lines to
+  // fold where the cheapest integer does not fit it. Where the map folds, rounding again judged by
+  // the folds it makes (fold-aware rounding) often gives a fold-free map with every feature; the
+  // better of the two maps is kept. Without features plain rounding stays the rule (the default
+  // output does not change).
+  if (given.feature_edges.empty() || given.fold_aware_rounding || out.stats.flipped_other == 0) return out;
+  ParamOptions fold_aware = given;
+  fold_aware.fold_aware_rounding = true;
+  FeatureParametrization second;
+  try {
+    second = features_without_fold_chains(mesh, field, fold_aware, progress);
+  } catch (const SolverError&) {
+    return out;
+  }
+  second.fold_retries += out.fold_retries;
+  second.rounded_fold_aware = true;
+  if (!better_map(second, out)) {
+    out.fold_retries = second.fold_retries;
+    out.fold_aware_tried = true;
+    return out;
+  }
+  second.fold_aware_tried = true;
+  second.warnings.insert(second.warnings.begin(),
+                         "plain rounding left " + std::to_string(out.stats.flipped_other) +
+                             " unintended fold-overs with the feature iso-lines; fold-aware rounding left " +
+                             std::to_string(second.stats.flipped_other) + ", kept");
+  return second;
 }
 
 }  // namespace lq

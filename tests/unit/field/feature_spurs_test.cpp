@@ -1,5 +1,5 @@
-// drop_feature_spurs: a dangling feature branch in an acute wedge goes, right angles and corners
-// between junctions stay.
+// drop_feature_spurs: a dangling feature branch in an acute wedge goes (or, with a keep distance,
+// its part near the wedge), right angles and corners between junctions stay.
 #include <cmath>
 #include <vector>
 
@@ -55,6 +55,44 @@ TEST(FeatureSpurs, DanglingBranchInAnAcuteWedgeIsDropped) {
   std::vector<char> again = row_and_spur(mesh);
   EXPECT_EQ(drop_feature_spurs(mesh, again, 10.0).spurs, 0);
   EXPECT_EQ(count(again), 7);
+}
+
+// A row from (0, 16) to (7, 16) (0.875 long); from (7, 16) six diagonals turn back (14 degrees) to
+// (1, 10) (0.773 long), the k-th diagonal's end k/32 below the row.
+std::vector<char> row_and_long_spur(const TriMesh& mesh) {
+  std::vector<char> flags(mesh.n_edges(), 0);
+  for (int i = 0; i < 7; ++i) flag(mesh, flags, i, 16, i + 1, 16);
+  for (int k = 0; k < 6; ++k) flag(mesh, flags, 7 - k, 16 - k, 6 - k, 15 - k);
+  return flags;
+}
+
+TEST(FeatureSpurs, LongSpurLosesOnlyItsPartNearTheWedge) {
+  const TriMesh mesh = test::make_grid(kNx, kNy, 1.0, 1.0);
+  std::vector<char> flags = row_and_long_spur(mesh);
+  ASSERT_EQ(count(flags), 13);
+  // The 4th diagonal's end is the first 0.1 from the row (4/32); the two diagonals past it
+  // (0.26) are longer than 0.1 and stay.
+  const FeatureSpurs r = drop_feature_spurs(mesh, flags, 45.0, 0.1);
+  EXPECT_EQ(r.spurs, 1);
+  EXPECT_EQ(r.trimmed, 1);
+  EXPECT_EQ(r.edges_dropped, 4);
+  EXPECT_EQ(count(flags), 9);
+  for (int i = 0; i < 7; ++i) EXPECT_TRUE(flagged(mesh, flags, i, 16, i + 1, 16));
+  EXPECT_FALSE(flagged(mesh, flags, 7, 16, 6, 15));
+  EXPECT_FALSE(flagged(mesh, flags, 4, 13, 3, 12));
+  EXPECT_TRUE(flagged(mesh, flags, 3, 12, 2, 11));
+  EXPECT_TRUE(flagged(mesh, flags, 2, 11, 1, 10));
+  // Past 0.15 from the row only one diagonal (0.13) is left: too short, the whole spur goes.
+  std::vector<char> short_rest = row_and_long_spur(mesh);
+  const FeatureSpurs whole = drop_feature_spurs(mesh, short_rest, 45.0, 0.15);
+  EXPECT_EQ(whole.trimmed, 0);
+  EXPECT_EQ(whole.edges_dropped, 6);
+  // Without a keep distance the whole spur goes, as before.
+  std::vector<char> plain = row_and_long_spur(mesh);
+  EXPECT_EQ(drop_feature_spurs(mesh, plain).edges_dropped, 6);
+  EXPECT_EQ(count(plain), 7);
+  std::vector<char> bad = row_and_long_spur(mesh);
+  EXPECT_ANY_THROW(drop_feature_spurs(mesh, bad, 45.0, -1.0));
 }
 
 TEST(FeatureSpurs, RightAngleStays) {

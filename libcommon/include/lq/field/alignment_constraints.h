@@ -54,6 +54,10 @@ struct AlignmentOptions {
   //! constrained faces (across edges) whose area is below this many (2 sigma)^2 (about s^2, one
   //! grid cell) is left free. 0 = keep every patch.
   double curvature_min_patch = 0.0;
+  //! A dangling feature branch in an acute wedge with another feature (drop_feature_spurs,
+  //! feature_edges.h) loses only its part within this many 2 sigma (about s) of the other branch,
+  //! the rest is kept if at least that long. 0 = drop the whole branch.
+  double spur_keep_distance = 1.0;
 };
 
 //! \brief The constraints: per face whether theta is fixed and to what.

@@ -106,6 +106,7 @@ struct FieldStats {
   //! Dangling feature branches dropped at acute wedges, their edges, and the acute wedges left
   //! between branches that end at junctions (drop_feature_spurs, feature_edges.h).
   int feature_spurs = 0, feature_spur_edges = 0, feature_wedges_left = 0;
+  int feature_spurs_trimmed = 0;  //!< of feature_spurs, those cut back near the wedge only (spur_keep_distance)
   int integer_variables = 0;    //!< MIQ period jumps left to the solver (0 for smoothest)
   int fixed_jumps = 0;          //!< MIQ jumps fixed between constrained faces
   int rounding_steps = 0;       //!< MIQ greedy steps

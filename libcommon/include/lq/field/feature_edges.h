@@ -30,6 +30,7 @@ std::vector<char> edges_from_vertex_pairs(const TriMesh& mesh,
 struct FeatureSpurs {
   int spurs = 0;          //!< dangling branches dropped
   int edges_dropped = 0;  //!< their edges
+  int trimmed = 0;        //!< of the spurs, those only cut back near the wedge (keep_distance)
   int wedges_left = 0;    //!< acute wedges between two branches that both end at junctions (kept)
 };
 
@@ -41,9 +42,15 @@ struct FeatureSpurs {
 //! a neighbouring crease. Of the two branches (the feature edges walked from the vertex through
 //! vertices of feature degree 2), the shorter one that ends at a free end (feature degree 1) is
 //! unflagged; a wedge between two branches ending at junctions is a corner of the part and stays.
-//! Repeated until no droppable wedge is left.
+//! Repeated until no droppable wedge is left. With keep_distance > 0 only the part of the branch
+//! next to the wedge goes, up to its first vertex at least keep_distance from the other branch:
+//! beyond that the two lines are a grid cell apart and the rest is an iso-line of its own (a crease
+//! that fades out beside another keeps its long stretch); if the rest is shorter than
+//! keep_distance, the whole branch goes.
 //! \param[in,out] flags #E feature flags. \param[in] min_sector_deg degrees, in (0, 90].
-FeatureSpurs drop_feature_spurs(const TriMesh& mesh, std::vector<char>& flags, double min_sector_deg = 45.0);
+//! \param[in] keep_distance model units, >= 0 (0: drop whole branches).
+FeatureSpurs drop_feature_spurs(const TriMesh& mesh, std::vector<char>& flags, double min_sector_deg = 45.0,
+                                double keep_distance = 0.0);
 
 //! \brief Distance from every vertex to the nearest flagged edge along mesh edges (Dijkstra from the
 //! flagged edges' vertices), model units; vertices farther than reach get +infinity.
