@@ -142,6 +142,8 @@ void run(ParamCli& c, cli::ToolContext& ctx) {
   side["stats"]["feature_edges_given"] = features_given;
   side["stats"]["feature_edges_kept"] = options.feature_edges.size();
   side["stats"]["feature_fold_retries"] = solved.fold_retries;
+  side["stats"]["feature_fold_aware_tried"] = solved.fold_aware_tried;
+  side["stats"]["feature_rounding_fold_aware"] = solved.rounded_fold_aware;
   for (const std::string& w : stats.warnings) ctx.warn_result(w);
   formats::write_stage(c.output, file, side, c.ascii, ctx.warnings());
   ctx.info(std::to_string(stats.integer_variables) + " integer variables, " + std::to_string(stats.flipped) +
