@@ -2,6 +2,21 @@
 
 namespace lq::formats {
 
+namespace {
+
+nlohmann::json handle_loop_list_json(const std::vector<HandleLoopFigures>& loops) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const HandleLoopFigures& h : loops)
+    list.push_back({{"length_over_s", h.length_over_s}, {"uv_length", h.uv_length}, {"faces", h.faces},
+                    {"first_face", h.first_face}, {"rotation", h.rotation},
+                    {"relaxed_translation", {h.relaxed_translation[0], h.relaxed_translation[1]}},
+                    {"translation", {h.translation[0], h.translation[1]}},
+                    {"centroid", {h.centroid[0], h.centroid[1], h.centroid[2]}}});
+  return list;
+}
+
+}  // namespace
+
 nlohmann::json param_stats_json(const ParamStats& st) {
   return {{"vertex_copies", st.vertex_copies}, {"seam_edges", st.seam_edges},
           {"cut_edges", st.cut_edges}, {"seam_chains", st.seam_chains},
@@ -22,6 +37,7 @@ nlohmann::json param_stats_json(const ParamStats& st) {
           {"repair_undone_for_branch_points", st.repair_undone_for_branch_points},
           {"handle_loops", st.handle_loops}, {"handle_loop_shortest_over_s", st.handle_loop_shortest_over_s},
           {"handle_loops_rotating", st.handle_loops_rotating}, {"handle_periods_moved", st.handle_periods_moved},
+          {"handle_loop_list", handle_loop_list_json(st.handle_loop_list)},
           {"warnings", st.warnings},
           {"seconds_setup", st.seconds_setup}, {"seconds_solve", st.seconds_solve},
           {"seconds", st.seconds},

@@ -34,6 +34,19 @@ TEST(ParamHandleLoops, ThinTorusReportsItsMeridianAndKeepsItsGenus) {
   // A dual loop zig-zags through face centroids: an upper bound of the geodesic.
   EXPECT_GT(p["stats"]["handle_loop_shortest_over_s"].get<double>(), 0.95 * meridian);
   EXPECT_LT(p["stats"]["handle_loop_shortest_over_s"].get<double>(), 1.5 * meridian);
+  // Each loop on its own, shortest first: the meridian of a torus whose field has no holonomy
+  // wraps the map a few whole grid units, its (u,v) path at least as long as its period.
+  const nlohmann::json& list = p["stats"]["handle_loop_list"];
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_DOUBLE_EQ(list[0]["length_over_s"].get<double>(), p["stats"]["handle_loop_shortest_over_s"].get<double>());
+  EXPECT_LE(list[0]["length_over_s"].get<double>(), list[1]["length_over_s"].get<double>());
+  EXPECT_EQ(list[0]["rotation"], 0);
+  const double tu = list[0]["translation"][0], tv = list[0]["translation"][1];
+  EXPECT_EQ(tu, std::round(tu));
+  EXPECT_EQ(tv, std::round(tv));
+  EXPECT_GE(std::hypot(tu, tv), 2.0);
+  EXPECT_GE(list[0]["uv_length"].get<double>(), std::hypot(tu, tv) - 1e-9);
+  EXPECT_GT(list[0]["faces"].get<int>(), 0);
   const nlohmann::json q = lq::test::read_json(out + ".quads.json")["stats"];
   EXPECT_EQ(q["genus_input"], 1);
   EXPECT_EQ(q["genus_output"], 1);

@@ -384,13 +384,25 @@ double uv_extent(const Eigen::MatrixXd& uv, double edge_length) {
 
 //! The short handle loops: how many, the shortest in units of s, and the non-rotating periods
 //! the rounding moved a unit or more from their relaxed values.
-void handle_figures(const MapSetup& m, const RoundedMap& map, ParamStats& st) {
+void handle_figures(const TriMesh& mesh, const MapSetup& m, const RoundedMap& map, ParamStats& st) {
   st.handle_loops = int(m.loops.size());
   const double mean_s = m.S.mean();
   st.handle_loop_shortest_over_s = m.loops.empty() ? 0 : m.loops.front().length / mean_s;
   for (const LoopForm& f : m.loop_forms) st.handle_loops_rotating += f.rotation != 0;
-  if (map.res.relaxed_x.size() == map.res.x.size())
-    st.handle_periods_moved = handle_periods_moved(m.loop_forms, map.res.relaxed_x, map.res.x);
+  const bool relaxed = map.res.relaxed_x.size() == map.res.x.size();
+  if (relaxed) st.handle_periods_moved = handle_periods_moved(m.loop_forms, map.res.relaxed_x, map.res.x);
+  for (size_t k = 0; k < m.loops.size(); ++k) {
+    HandleLoopFigures h;
+    h.length_over_s = m.loops[k].length / mean_s;
+    h.uv_length = loop_uv_length(mesh, m.loops[k], map.uv);
+    h.faces = int(m.loops[k].faces.size());
+    h.first_face = m.loops[k].faces.empty() ? -1 : m.loops[k].faces.front();
+    h.rotation = m.loop_forms[k].rotation;
+    if (relaxed) h.relaxed_translation = loop_period(m.loop_forms[k], map.res.relaxed_x).translation;
+    h.translation = loop_period(m.loop_forms[k], map.res.x).translation;
+    h.centroid = loop_centroid(mesh, m.loops[k]);
+    st.handle_loop_list.push_back(h);
+  }
 }
 
 //! The cut, constraint and solver figures.
@@ -420,7 +432,7 @@ void structure_figures(const TriMesh& mesh, const MapSetup& m, const RoundedMap&
   st.cones_kept_apart = map.res.apart_fixed;
   st.fold_rejections = map.res.fold_rejections;
   st.relaxed_energy = map.relaxed_energy;
-  handle_figures(m, map, st);
+  handle_figures(mesh, m, map, st);
 }
 
 }  // namespace

@@ -290,4 +290,37 @@ LoopPeriod loop_period(const LoopForm& form, const Eigen::VectorXd& x) {
   return p;
 }
 
+namespace {
+
+Eigen::Vector2d corner(const Eigen::MatrixXd& uv, int f, int k) { return {uv(f, 2 * k), uv(f, 2 * k + 1)}; }
+
+//! (u,v) of the midpoint of edge e as face f sees it.
+Eigen::Vector2d edge_midpoint_uv(const TriMesh& mesh, int f, int e, const Eigen::MatrixXd& uv) {
+  const auto h = mesh.halfedge_handle(EdgeHandle(e), 0);
+  Eigen::Vector2d m(0, 0);
+  for (auto v : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)})
+    m += 0.5 * corner(uv, f, corner_index(mesh, FaceHandle(f), v));
+  return m;
+}
+
+}  // namespace
+
+double loop_uv_length(const TriMesh& mesh, const DualLoop& loop, const Eigen::MatrixXd& corner_uv) {
+  const int n = int(loop.faces.size());
+  double length = 0;
+  for (int i = 0; i < n; ++i) {
+    const int f = loop.faces[i], h = loop.faces[(i + 1) % n], e = loop.edges[i];
+    const Eigen::Vector2d cf = (corner(corner_uv, f, 0) + corner(corner_uv, f, 1) + corner(corner_uv, f, 2)) / 3.0;
+    const Eigen::Vector2d ch = (corner(corner_uv, h, 0) + corner(corner_uv, h, 1) + corner(corner_uv, h, 2)) / 3.0;
+    length += (edge_midpoint_uv(mesh, f, e, corner_uv) - cf).norm() + (ch - edge_midpoint_uv(mesh, h, e, corner_uv)).norm();
+  }
+  return length;
+}
+
+Eigen::Vector3d loop_centroid(const TriMesh& mesh, const DualLoop& loop) {
+  Eigen::Vector3d c(0, 0, 0);
+  for (int f : loop.faces) c += centroid(mesh, FaceHandle(f));
+  return loop.faces.empty() ? c : Eigen::Vector3d(c / double(loop.faces.size()));
+}
+
 }  // namespace lq

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "implicit_meshes.h"
 #include "lq/param/handle_loops.h"
@@ -49,6 +52,52 @@ TEST(HandleLoops, SphereWithHandlesHasTwoPerHandle) {
   const std::vector<DualLoop> loops = short_handle_loops(mesh, 100);
   ASSERT_EQ(loops.size(), 4u);
   for (size_t i = 1; i < loops.size(); ++i) EXPECT_LE(loops[i - 1].length, loops[i].length);
+}
+
+//! Each face laid flat in its own chart, isometrically, at `scale` grid units per model unit.
+Eigen::MatrixXd flat_charts(const TriMesh& mesh, double scale) {
+  Eigen::MatrixXd uv(mesh.n_faces(), 6);
+  for (auto f : mesh.faces()) {
+    std::vector<Eigen::Vector3d> p;
+    for (auto v : mesh.fv_range(f)) p.push_back(to_eigen(mesh.point(v)));
+    const Eigen::Vector3d x = (p[1] - p[0]).normalized();
+    const Eigen::Vector3d y = ((p[1] - p[0]).cross(p[2] - p[0])).cross(p[1] - p[0]).normalized();
+    for (int k = 0; k < 3; ++k) {
+      uv(f.idx(), 2 * k) = 7.0 + scale * (p[k] - p[0]).dot(x);  // any chart origin
+      uv(f.idx(), 2 * k + 1) = -3.0 + scale * (p[k] - p[0]).dot(y);
+    }
+  }
+  return uv;
+}
+
+TEST(HandleLoops, UvLengthOfAnIsometricMapIsThePathThroughCentroidsAndEdgeMidpoints) {
+  const TriMesh mesh = make_torus(1.0, 0.25, 48, 16);
+  const std::vector<DualLoop> loops = short_handle_loops(mesh);
+  ASSERT_FALSE(loops.empty());
+  const DualLoop& loop = loops.front();
+  auto centroid = [&](int f) {
+    Eigen::Vector3d c(0, 0, 0);
+    for (auto v : mesh.fv_range(FaceHandle(f))) c += to_eigen(mesh.point(v)) / 3.0;
+    return c;
+  };
+  double path = 0;  // centroid -> shared edge midpoint -> next centroid, in 3-D
+  const size_t n = loop.faces.size();
+  for (size_t i = 0; i < n; ++i) {
+    const auto h = mesh.halfedge_handle(EdgeHandle(loop.edges[i]), 0);
+    const Eigen::Vector3d m =
+        0.5 * (to_eigen(mesh.point(mesh.from_vertex_handle(h))) + to_eigen(mesh.point(mesh.to_vertex_handle(h))));
+    path += (m - centroid(loop.faces[i])).norm() + (centroid(loop.faces[(i + 1) % n]) - m).norm();
+  }
+  EXPECT_NEAR(loop_uv_length(mesh, loop, flat_charts(mesh, 1.0)), path, 1e-9 * path);
+  EXPECT_NEAR(loop_uv_length(mesh, loop, flat_charts(mesh, 4.0)), 4.0 * path, 1e-9 * path);
+  EXPECT_GE(path, loop.length) << "the centroid-to-centroid chords are the shorter path";
+  // A face mirrored in its chart (a fold) keeps its (u,v) extent: the length does not drop.
+  Eigen::MatrixXd folded = flat_charts(mesh, 1.0);
+  for (int k = 0; k < 3; ++k) folded(loop.faces[0], 2 * k) *= -1;
+  EXPECT_NEAR(loop_uv_length(mesh, loop, folded), path, 1e-9 * path);
+  // The centroid sits on the torus' axis circle of radius 1 (the meridian is a small circle).
+  const Eigen::Vector3d c = loop_centroid(mesh, loop);
+  EXPECT_NEAR(std::hypot(c[0], c[1]), 1.0, 0.1);
 }
 
 TEST(HandlePeriodCheck, CountsPeriodsAUnitOrMoreFromTheirRelaxedValue) {

@@ -18,6 +18,7 @@
 #include "lq/field/cross_field.h"
 #include "lq/mesh/mesh_types.h"
 #include "lq/mesh/parametrization.h"
+#include "lq/param/handle_loops.h"
 #include "lq/param/repair_injectivity.h"
 #include "lq/solver/mixed_integer_solver.h"
 #include "lq/util/progress.h"
@@ -132,6 +133,7 @@ struct ParamStats {
   double handle_loop_shortest_over_s = 0;  //!< the shortest one's length / mean S(f) (0 if none)
   int handle_loops_rotating = 0; //!< ... of them with a holonomy rotation (periods not watched)
   int handle_periods_moved = 0;  //!< non-rotating period coordinates a unit or more from relaxed
+  std::vector<HandleLoopFigures> handle_loop_list;  //!< each loop, shortest first (when searched)
   //! What the figures above show to be broken (empty when fine), one sentence each.
   std::vector<std::string> warnings;
   double relaxed_energy = 0;     //!< E_orient of the relaxed optimum of the last solve (a lower

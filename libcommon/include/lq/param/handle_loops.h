@@ -53,4 +53,27 @@ LoopForm loop_form(const TriMesh& mesh, const DualLoop& loop, const CutMesh& cut
 //! \brief The loop's period in the map x.
 LoopPeriod loop_period(const LoopForm& form, const Eigen::VectorXd& x);
 
+//! \brief Length of the loop's path in a map, grid units: through each face's (u,v) centroid and
+//! the midpoint of each shared edge, every half step measured in its own face's chart (so no
+//! transition is needed). How many quads the loop crosses: a handle whose loop is a few grid
+//! units long in 3-D (length / s) but far shorter in (u,v) is squeezed by the map. Flipped faces
+//! count with their (u,v) extent, so a fold adds length rather than cancelling it.
+//! \param[in] corner_uv #F by 6: (u0,v0,u1,v1,u2,v2) per face, fv_range order.
+double loop_uv_length(const TriMesh& mesh, const DualLoop& loop, const Eigen::MatrixXd& corner_uv);
+
+//! \brief One short handle loop as a map sees it (the sidecar's `handle_loop_list`).
+struct HandleLoopFigures {
+  double length_over_s = 0;  //!< 3-D length through the face centroids / mean S(f)
+  double uv_length = 0;      //!< loop_uv_length in the written map, grid units
+  int faces = 0;             //!< faces on the loop
+  int first_face = -1;       //!< one of them (the trees' source)
+  int rotation = 0;          //!< holonomy, quarter turns
+  Eigen::Vector2d relaxed_translation = Eigen::Vector2d::Zero();  //!< in the relaxed map
+  Eigen::Vector2d translation = Eigen::Vector2d::Zero();          //!< in the written map
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();             //!< loop_centroid
+};
+
+//! \brief The 3-D centroid of the loop's face centroids (where to look for it).
+Eigen::Vector3d loop_centroid(const TriMesh& mesh, const DualLoop& loop);
+
 }  // namespace lq
