@@ -11,6 +11,7 @@ nlohmann::json param_stats_json(const ParamStats& st) {
           {"relative_energy", st.relative_energy}, {"relaxed_energy", st.relaxed_energy},
           {"flipped", st.flipped}, {"flipped_intended", st.flipped_intended},
           {"flipped_other", st.flipped_other}, {"reversed_crosses", st.reversed_crosses},
+          {"folds", st.folds}, {"folds_refused", st.folds_refused}, {"fold_faces_refused", st.fold_faces_refused},
           {"max_constraint_residual", st.max_constraint_residual}, {"uv_extent", st.uv_extent},
           {"stiffening_done", st.stiffening_done}, {"degenerate", st.degenerate},
           {"degenerate_faces", st.degenerate_faces}, {"pinned_variables", st.pinned_variables},

@@ -72,6 +72,10 @@ void add_options(CLI::App& app, ParamCli& c) {
   app.add_flag("--handle-loops", c.options.report_handle_loops,
                "Find the shortest loop around each handle and report the loops in the sidecar (handle_loops, "
                "handle_loop_shortest_over_s: its length in units of s, handle_periods_moved)");
+  cli::add_clearing_flag(app, "--keep-large-folds", c.options.refuse_large_folds,
+                         "Treat every fold of reversed crosses as intended (paper §6), also one whose (u,v) area is a "
+                         "grid cell or more and exceeds its area in space (by default such a fold counts as "
+                         "unintended and the repair unflips it)");
   app.add_flag("--ascii", c.ascii, "Write ASCII PLY instead of binary little-endian");
 }
 
@@ -108,6 +112,7 @@ nlohmann::json param_parameters(const ParamCli& c, const nlohmann::json& up) {
                      {"repair_reject_branch_points", options.repair_options.reject_branch_points},
                      {"keep_handle_periods", options.keep_handle_periods},
                      {"handle_loops", options.report_handle_loops},
+                     {"refuse_large_folds", options.refuse_large_folds},
                      {"sizing", options.sizing.size() > 0}};
   return params;
 }

@@ -13,6 +13,7 @@
 #include "lq/param/cut_mesh.h"
 #include "lq/param/handle_loops.h"
 #include "lq/param/handle_period_check.h"
+#include "lq/param/intended_folds.h"
 #include "lq/param/map_validity.h"
 #include "lq/param/orientation_energy.h"
 #include "lq/param/projected_cross.h"
@@ -218,8 +219,9 @@ VertexWindings windings_of(const TriMesh& mesh, const MapSetup& m, const ParamOp
 
 //! What the validity decisions minimise: the unintended fold-overs, plus the branch points if
 //! the options count them as invalid.
-int invalid_count(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options, RoundedMap& map) {
-  const int folds = unintended_folds(map.uv, m.cross, map.degenerate);
+int invalid_count(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options, RoundedMap& map,
+                  const ProjectedCross& targets) {
+  const int folds = unintended_folds(map.uv, targets, map.degenerate);
   if (!options.branch_points_invalid) return folds;
   if (map.branch_vertices < 0)
     map.branch_vertices = int(windings_of(mesh, m, options, map.uv, map.degenerate).branch.size());
@@ -282,7 +284,7 @@ RoundedMap solve_with_stiffening(const TriMesh& mesh, const MapSetup& m, const P
     };
     solve_round(mesh, m, options, solver, weight, sub, now);
     now.branch_vertices = -1;
-    const int other = invalid_count(mesh, m, options, now);
+    const int other = invalid_count(mesh, m, options, now, m.cross);
     now.rounds_done = round;
     if (best_other < 0 || other < best_other) {
       best_other = other;
@@ -300,11 +302,12 @@ RoundedMap solve_with_stiffening(const TriMesh& mesh, const MapSetup& m, const P
 //! The injectivity repair of the rounded map with the integers fixed (repair_injectivity.h). With
 //! branch points counted as invalid, a repair that leaves more unintended folds and branch points
 //! together than the rounded map had is undone: untangling can turn a fold into a branch point.
+//! `targets` are the crosses with the refused folds' reversals withdrawn (intended_folds.h).
 RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options, std::clock_t cpu0,
-                       const Progress& progress, RoundedMap& map, bool& undone) {
+                       const Progress& progress, const ProjectedCross& targets, RoundedMap& map, bool& undone) {
   undone = false;
   const RoundedMap rounded = options.branch_points_invalid ? map : RoundedMap{};
-  const int invalid_before = options.branch_points_invalid ? invalid_count(mesh, m, options, map) : 0;
+  const int invalid_before = options.branch_points_invalid ? invalid_count(mesh, m, options, map, targets) : 0;
   RepairStats repair_stats;
   report(progress, 0.95, "param: injectivity repair");
   RepairOptions ro = options.repair_options;
@@ -316,12 +319,12 @@ RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOption
   std::vector<int> fixed = m.sc.integer_variables;
   fixed.insert(fixed.end(), m.sc.integer_coordinates.begin(), m.sc.integer_coordinates.end());
   for (Eigen::Index i = 2 * m.cut.copies(); i < m.sc.n_variables; ++i) fixed.push_back(int(i));
-  map.res.x = repair_injectivity(mesh, m.cut, m.cross, m.S, m.sc.C, m.sc.d, fixed, map.res.x, ro, &repair_stats);
+  map.res.x = repair_injectivity(mesh, m.cut, targets, m.S, m.sc.C, m.sc.d, fixed, map.res.x, ro, &repair_stats);
   map.uv = repair::corner_uv(m.cut, map.res.x);
   map.J = frame_jacobians(mesh, m.cross, m.S, map.uv);
   map.branch_vertices = -1;
   if (options.branch_points_invalid && repair_stats.accepted &&
-      invalid_count(mesh, m, options, map) > invalid_before) {
+      invalid_count(mesh, m, options, map, targets) > invalid_before) {
     const double seconds_solve = map.seconds_solve;
     map = rounded;
     map.seconds_solve = seconds_solve;
@@ -334,8 +337,10 @@ RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOption
   return repair_stats;
 }
 
-//! The flipped flags of the map and its orientation and energy figures.
-void orientation_figures(const MapSetup& m, const RoundedMap& map, Parametrization& p, ParamStats& st) {
+//! The flipped flags of the map and its orientation and energy figures; a flip is intended where
+//! `targets` (the crosses with the refused folds' reversals withdrawn) keep the reversal.
+void orientation_figures(const MapSetup& m, const ProjectedCross& targets, const RoundedMap& map, Parametrization& p,
+                         ParamStats& st) {
   const Eigen::Index nf = map.uv.rows();
   p.flipped.assign(nf, 0);
   for (Eigen::Index f = 0; f < nf; ++f) {
@@ -345,7 +350,7 @@ void orientation_figures(const MapSetup& m, const RoundedMap& map, Parametrizati
     } else if (area < -kDegenerateArea) {
       p.flipped[f] = 1;
       ++st.flipped;
-      ++(m.cross.reversed[f] ? st.flipped_intended : st.flipped_other);
+      ++(targets.reversed[f] ? st.flipped_intended : st.flipped_other);
     }
     if (m.cross.reversed[f]) ++st.reversed_crosses;
     const double ideal = m.cross.projected_area[f] / (m.S[f] * m.S[f]);
@@ -433,17 +438,25 @@ Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& f
   validate(mesh, field, options);
   const MapSetup m = set_up_map(mesh, field, options, progress);
   RoundedMap map = solve_with_stiffening(mesh, m, options, progress);
+  // Judged on the rounded map, before the repair moves anything: which folds it is asked to keep.
+  const IntendedFolds folds = options.refuse_large_folds
+                                  ? classify_folds(mesh, m.cross, m.S, map.uv, map.degenerate)
+                                  : IntendedFolds{};
+  const ProjectedCross targets = options.refuse_large_folds ? withdraw_refused_reversals(m.cross, folds) : m.cross;
   const int rounded_branch =
       options.repair ? int(windings_of(mesh, m, options, map.uv, map.degenerate).branch.size()) : -1;
   bool repair_undone = false;
   const RepairStats repair =
-      options.repair ? repair_map(mesh, m, options, cpu0, progress, map, repair_undone) : RepairStats{};
+      options.repair ? repair_map(mesh, m, options, cpu0, progress, targets, map, repair_undone) : RepairStats{};
 
   Parametrization p;
   p.corner_uv = map.uv;
   p.seam = m.graph.cut;
   ParamStats st;
-  orientation_figures(m, map, p, st);
+  orientation_figures(m, targets, map, p, st);
+  st.folds = folds.folds;
+  st.folds_refused = folds.refused_folds;
+  st.fold_faces_refused = folds.refused_faces;
   branch_figures(mesh, m, options, map, rounded_branch, st);
   st.repair_undone_for_branch_points = repair_undone;
   st.uv_extent = uv_extent(map.uv, options.edge_length);

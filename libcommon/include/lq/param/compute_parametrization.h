@@ -70,6 +70,10 @@ struct ParamOptions {
   //! keep_handle_periods; off by default, as the search costs about a quarter of a solve on a
   //! high-genus mesh.
   bool report_handle_loops = false;
+  //! Refuse the folds of the rounded map that are not the paper's intended ones (intended_folds.h:
+  //! a fold of reversed crosses whose (u,v) area is at least one grid cell and more than its area
+  //! in space): they count as unintended and the repair is asked to unflip them.
+  bool refuse_large_folds = true;
   //! Neighbourhood radius of that local update, in rings of the reduced system's graph.
   int fold_rings = 3;
   //! Rounding strategy of the mixed-integer solver. The default differs from
@@ -113,6 +117,9 @@ struct ParamStats {
   int flipped_intended = 0;      //!< ... of them with a reversed projected cross (nᵀn̂ < 0)
   int flipped_other = 0;         //!< ... the others (least-squares fold-overs)
   int reversed_crosses = 0;      //!< faces with nᵀn̂ < 0 (asked to flip)
+  int folds = 0;                 //!< folds of the rounded map (intended_folds.h)
+  int folds_refused = 0;         //!< ... of them refused as too large (refuse_large_folds)
+  int fold_faces_refused = 0;    //!< faces of those, counted in flipped_other, not flipped_intended
   double max_constraint_residual = 0;  //!< largest violation of the integer-grid conditions
   double uv_extent = 0;          //!< largest side of the (u,v) bounding box, grid units
   int stiffening_done = 0;       //!< stiffening rounds run (re-solves after the first)
