@@ -72,10 +72,10 @@ void add_options(CLI::App& app, ParamCli& c) {
   app.add_flag("--handle-loops", c.options.report_handle_loops,
                "Find the shortest loop around each handle and report the loops in the sidecar (handle_loops, "
                "handle_loop_shortest_over_s: its length in units of s, handle_periods_moved)");
-  cli::add_clearing_flag(app, "--keep-large-folds", c.options.refuse_large_folds,
-                         "Treat every fold of reversed crosses as intended (paper §6), also one whose (u,v) area is a "
-                         "grid cell or more and exceeds its area in space (by default such a fold counts as "
-                         "unintended and the repair unflips it)");
+  app.add_flag("--refuse-large-folds", c.options.refuse_large_folds,
+               "Count a fold of reversed crosses whose (u,v) area is a grid cell or more and exceeds its area in "
+               "space as unintended (paper §6 intends only folds well below s), in the rounded map and after the "
+               "repair, and ask the repair to unflip it (experimental)");
   app.add_flag("--ascii", c.ascii, "Write ASCII PLY instead of binary little-endian");
 }
 

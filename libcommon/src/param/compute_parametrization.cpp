@@ -337,6 +337,68 @@ RepairStats repair_map(const TriMesh& mesh, const MapSetup& m, const ParamOption
   return repair_stats;
 }
 
+//! The folds the map is asked to keep (targets: the crosses with the refused folds' reversals
+//! withdrawn), and the repair that aimed at them.
+struct FoldTargets {
+  ProjectedCross targets;
+  IntendedFolds folds;  // of the rounded map; the refused counts include those refused after the repair
+  RepairStats repair;
+  bool undone = false;
+};
+
+void add_refused(const IntendedFolds& more, IntendedFolds& all) {
+  all.refused_folds += more.refused_folds;
+  all.refused_faces += more.refused_faces;
+  all.largest_refused_cells = std::max(all.largest_refused_cells, more.largest_refused_cells);
+  for (size_t f = 0; f < more.refused.size(); ++f) all.refused[f] = all.refused[f] || more.refused[f];
+}
+
+//! Folds are judged on the rounded map and again on the repaired one: the untangling energy weighs
+//! a face by its projected area, small where |nᵀn̂| is, so while it untangles the faces around a
+//! small intended fold the repair can stretch that fold far beyond a cell. A fold refused after the
+//! repair is withdrawn as well and the repair runs once more, from the repaired map, to unflip it.
+//! (Restarting from the rounded map instead, where such a fold is still small, made the first
+//! repair stall on the map where this was found: it is not done.)
+FoldTargets repair_with_fold_targets(const TriMesh& mesh, const MapSetup& m, const ParamOptions& options,
+                                     std::clock_t cpu0, const Progress& progress, RoundedMap& map) {
+  FoldTargets t;
+  if (!options.refuse_large_folds) {
+    t.targets = m.cross;
+    if (options.repair) t.repair = repair_map(mesh, m, options, cpu0, progress, t.targets, map, t.undone);
+    return t;
+  }
+  t.folds = classify_folds(mesh, m.cross, m.S, map.uv, map.degenerate);
+  t.targets = withdraw_refused_reversals(m.cross, t.folds);
+  if (!options.repair) return t;
+  const Eigen::MatrixXd rounded_uv = map.uv;
+  t.repair = repair_map(mesh, m, options, cpu0, progress, t.targets, map, t.undone);
+  const IntendedFolds stretched = classify_folds(mesh, t.targets, m.S, map.uv, map.degenerate);
+  if (stretched.refused_folds == 0) return t;
+  add_refused(stretched, t.folds);
+  t.targets = withdraw_refused_reversals(t.targets, stretched);
+  bool undone = false;
+  const RepairStats second = repair_map(mesh, m, options, cpu0, progress, t.targets, map, undone);
+  RepairStats& r = t.repair;
+  // Before: the rounded map against the final targets; after: the second pass.
+  r.unintended_before = unintended_folds(rounded_uv, t.targets, map.degenerate);
+  r.bad_before += stretched.refused_faces;
+  r.bad_after = second.accepted ? second.bad_after : second.bad_before;
+  r.unintended_after = second.unintended_after;
+  r.rounds += second.rounds;
+  r.outer_iterations += second.outer_iterations;
+  r.newton_iterations += second.newton_iterations;
+  r.region_vertices = std::max(r.region_vertices, second.region_vertices);
+  r.parts += second.parts;
+  r.parts_accepted += second.parts_accepted;
+  r.parts_branch_rejected += second.parts_branch_rejected;
+  if (second.accepted) r.epsilon = second.epsilon;
+  r.max_constraint_residual = std::max(r.max_constraint_residual, second.max_constraint_residual);
+  r.accepted = r.accepted || second.accepted;
+  r.seconds += second.seconds;
+  t.undone = t.undone || undone;
+  return t;
+}
+
 //! The flipped flags of the map and its orientation and energy figures; a flip is intended where
 //! `targets` (the crosses with the refused folds' reversals withdrawn) keep the reversal.
 void orientation_figures(const MapSetup& m, const ProjectedCross& targets, const RoundedMap& map, Parametrization& p,
@@ -438,16 +500,13 @@ Parametrization compute_parametrization(const TriMesh& mesh, const CrossField& f
   validate(mesh, field, options);
   const MapSetup m = set_up_map(mesh, field, options, progress);
   RoundedMap map = solve_with_stiffening(mesh, m, options, progress);
-  // Judged on the rounded map, before the repair moves anything: which folds it is asked to keep.
-  const IntendedFolds folds = options.refuse_large_folds
-                                  ? classify_folds(mesh, m.cross, m.S, map.uv, map.degenerate)
-                                  : IntendedFolds{};
-  const ProjectedCross targets = options.refuse_large_folds ? withdraw_refused_reversals(m.cross, folds) : m.cross;
   const int rounded_branch =
       options.repair ? int(windings_of(mesh, m, options, map.uv, map.degenerate).branch.size()) : -1;
-  bool repair_undone = false;
-  const RepairStats repair =
-      options.repair ? repair_map(mesh, m, options, cpu0, progress, targets, map, repair_undone) : RepairStats{};
+  const FoldTargets kept = repair_with_fold_targets(mesh, m, options, cpu0, progress, map);
+  const ProjectedCross& targets = kept.targets;
+  const IntendedFolds& folds = kept.folds;
+  const bool repair_undone = kept.undone;
+  const RepairStats& repair = kept.repair;
 
   Parametrization p;
   p.corner_uv = map.uv;
