@@ -65,6 +65,10 @@ void add_options(CLI::App& app, ParamCli& c) {
   app.add_flag("--repair-reject-branch-points", c.options.repair_options.reject_branch_points,
                "Retry a repaired part that makes a new branch point with a rotation term, and reject it "
                "if it still does (experimental: far fewer branch points, but more folds and a worse extraction)");
+  app.add_flag("--repair-converge", c.options.repair_options.converging_schedule,
+               "Injectivity repair with epsilon started from the worst det (0.2 |min det J|, Garanzha et al.) "
+               "and more Newton steps per epsilon, each part of the region on its own (experimental: far fewer "
+               "folds left on coarse maps, but more boundary edges after extraction on several)");
   app.add_flag("--keep-handle-periods", c.options.keep_handle_periods,
                "Keep the integer period of every short handle loop without holonomy rotation on the floor or "
                "the ceiling of its relaxed value while rounding, so that no rounding pulls a handle's ring "
@@ -106,6 +110,7 @@ nlohmann::json param_parameters(const ParamCli& c, const nlohmann::json& up) {
                      {"branch_points_invalid", options.branch_points_invalid},
                      {"repair_parts", options.repair_options.separate_parts},
                      {"repair_reject_branch_points", options.repair_options.reject_branch_points},
+                     {"repair_converge", options.repair_options.converging_schedule},
                      {"keep_handle_periods", options.keep_handle_periods},
                      {"handle_loops", options.report_handle_loops},
                      {"sizing", options.sizing.size() > 0}};

@@ -91,7 +91,7 @@ int newton_descent(const repair::ReducedUntangling& R, const Terms& t, const Rep
     }
     if (!(En < E)) break;
     y = yn;
-    if (E - En <= 1e-6 * std::abs(E)) break;
+    if (E - En <= o.newton_tolerance * std::abs(E)) break;
   }
   return steps;
 }
@@ -116,8 +116,11 @@ Eigen::VectorXd untangle(const repair::ReducedUntangling& R, const ProjectedCros
   SparseCholesky chol(o.linear_solver);
   Eigen::VectorXd y = R.y0(), best_y = y;
   int best_bad = part_counts(R, cross, flip, y).bad, since_best = 0;
-  // ε in units of det J (1 at the ideal map): start soft, as the paper does.
-  Terms t{o.initial_epsilon, o.lambda, rotation};
+  // ε in units of det J (1 at the ideal map). With the converging schedule from the worst
+  // inversion, as the paper's code does: a face inverted at many times its target area then starts
+  // with a regularization of its size, not with a barrier that only lets the line search creep.
+  const double D0 = std::min(R.min_det(y), 0.0), k = o.epsilon_per_min_det;
+  Terms t{o.converging_schedule ? std::sqrt(1e-12 + k * k * D0 * D0) : o.initial_epsilon, o.lambda, rotation};
   for (int outer = 0; outer < o.max_outer_iterations && !budget.exhausted(); ++outer) {
     ++st.outer_iterations;
     const double E_prev = R.energy(y, t.epsilon, t.lambda, t.rotation);
@@ -134,6 +137,7 @@ Eigen::VectorXd untangle(const repair::ReducedUntangling& R, const ProjectedCros
     // Done, or stuck: faces that no move of the free vertices can orient (two singularities
     // rounded onto one integer point collapse the faces between them) keep D_min <= 0 forever.
     if (bad == 0 || since_best >= o.stall_iterations) break;
+    // The paper's rule: ε shrinks as fast as the energy decrease and the worst det allow.
     const double E = R.energy(y, t.epsilon, t.lambda, t.rotation), D_min = R.min_det(y);
     const double sigma = std::max(1 - E / E_prev, 0.1);
     const double mu = (1 - sigma) * untangling_chi(D_min, t.epsilon);
@@ -260,8 +264,14 @@ void validate(const TriMesh& mesh, const CutMesh& cut, const Eigen::VectorXd& S,
 Eigen::VectorXd repair_injectivity(const TriMesh& mesh, const CutMesh& cut, const ProjectedCross& cross,
                                    const Eigen::VectorXd& target_length, const Eigen::SparseMatrix<double>& C,
                                    const Eigen::VectorXd& d, const std::vector<int>& fixed,
-                                   const Eigen::VectorXd& x0, const RepairOptions& options, RepairStats* stats) {
+                                   const Eigen::VectorXd& x0, const RepairOptions& options_in, RepairStats* stats) {
   const auto t0 = Clock::now();
+  RepairOptions options = options_in;
+  if (options.converging_schedule) {
+    options.separate_parts = true;
+    options.max_newton_iterations = options.converging_newton_iterations;
+    options.max_work = std::max(options.max_work, options.converging_max_work);
+  }
   validate(mesh, cut, target_length, C, d, fixed, x0, options);
   RepairStats st;
   const Eigen::VectorXd area0 = repair::signed_uv_areas(cut, x0);

@@ -340,6 +340,49 @@ TEST(RepairInjectivity, APartThatMakesANewBranchPointIsRejected) {
   EXPECT_EQ((areas(p.m, y).array() <= 1e-10).count(), 0);
 }
 
+//! Vertices of a 24×24 grid (one grid unit per edge) at (i, j) with |i − ci|, |j − cj| <= 2, for
+//! the planted patches of DeepInversions below.
+std::vector<int> patch_vertices(int ci, int cj) {
+  std::vector<int> v;
+  for (int j = cj - 2; j <= cj + 2; ++j)
+    for (int i = ci - 2; i <= ci + 2; ++i) v.push_back(j * 25 + i);
+  return v;
+}
+
+TEST(RepairInjectivity, DeepInversionsAreUntangled) {
+  // Four 5×5 patches, each mirrored about its centre line and blown up k times (u' = c − k (u − c)
+  // along one axis, v' = c + k (v − c) along the other), so their inner faces are inverted at k² times their target area (as
+  // the folds of coarse rounded maps are, 35–200×), the rims stretched as much. With ε from the
+  // worst det and more Newton steps per ε (the converging schedule) every one is untangled.
+  const TriMesh mesh = make_grid(24, 24, 1.0, 1.0);
+  const CrossField cf = field_from_directions(mesh, constant_directions(mesh, {1, 0, 0}));
+  SolvedMap m = solve(mesh, cf, 1.0 / 24);
+  Eigen::VectorXd x0 = m.x;
+  const struct { int ci, cj, axis; double k; } patches[] = {{6, 6, 0, 6}, {17, 6, 1, 8}, {6, 17, 0, 10}, {17, 17, 1, 12}};
+  for (const auto& p : patches) {
+    const Eigen::Vector2d centre = x0.segment<2>(2 * free_copy(mesh, m, p.cj * 25 + p.ci));
+    for (int v : patch_vertices(p.ci, p.cj)) {
+      const int c = free_copy(mesh, m, v);
+      const int other = 1 - p.axis;
+      x0[2 * c + p.axis] = centre[p.axis] - p.k * (x0[2 * c + p.axis] - centre[p.axis]);
+      x0[2 * c + other] = centre[other] + p.k * (x0[2 * c + other] - centre[other]);
+    }
+  }
+  const Eigen::VectorXd a0 = areas(m, x0);
+  ASSERT_GE((a0.array() < -1e-10).count(), 4 * 32) << "the test needs the four inverted patches";
+  ASSERT_LT(a0.minCoeff(), -100) << "inverted at more than 100 times the target area (twice the area is 1)";
+  RepairOptions o;
+  o.converging_schedule = true;
+  RepairStats st;
+  const Eigen::VectorXd x = repair_injectivity(mesh, m.cut, m.cross, m.S, m.sc.C, m.sc.d, m.fixed, x0, o, &st);
+  EXPECT_TRUE(st.accepted);
+  EXPECT_EQ(st.bad_after, 0);
+  EXPECT_EQ(st.unintended_after, 0);
+  EXPECT_EQ((areas(m, x).array() <= 1e-10).count(), 0);
+  EXPECT_LT(residual(m, x), 1e-9);
+  for (int i : m.fixed) EXPECT_EQ(x[i], x0[i]);
+}
+
 TEST(RepairInjectivity, NothingMovesUnderAZeroNewtonBudget) {
   PlantedFold p;
   RepairOptions o;

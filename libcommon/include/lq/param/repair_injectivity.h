@@ -21,7 +21,8 @@
 //! positive semi-definite (in closed form, untangling_energy.h), on the reduced variables y of
 //! x = P y + q (constraint_elimination.h), assembled as Pᵀ H P into a sparsity pattern fixed per
 //! region (so the Cholesky factorization's symbolic analysis is done once per region), with a
-//! backtracking line search that keeps the energy decreasing.
+//! backtracking line search that keeps the energy decreasing. With `converging_schedule`, ε starts
+//! from the worst det (0.2 |D_min|, as the paper's code does) and each ε gets more Newton steps.
 //!
 //! Locality: only the vertices within `region_radius` target edge lengths (graph distance along
 //! edges, in units of S) of a bad face move; the rest of the map, the optimum of E_orient, stays as
@@ -72,6 +73,17 @@ struct RepairOptions {
   //! Newton steps per ε (the paper minimises to convergence for each ε; a few steps per ε and
   //! more ε updates untangle with fewer steps in all).
   int max_newton_iterations = 3;
+  //! Newton steps per ε stop when one lowers E_ε by less than this fraction.
+  double newton_tolerance = 1e-6;
+  //! The converging schedule (experimental, off): ε_0 = epsilon_per_min_det · |min det J| as in
+  //! Garanzha et al.'s code instead of initial_epsilon, converging_newton_iterations Newton steps
+  //! per ε, the parts untangled separately (separate_parts) and a work cap of at least
+  //! converging_max_work. Far fewer folds left on coarse maps, but more boundary edges after
+  //! the extraction on several, and slower on large tangles.
+  bool converging_schedule = false;
+  double epsilon_per_min_det = 0.2;
+  int converging_newton_iterations = 5;
+  double converging_max_work = 100;
   //! Newton steps of the whole repair, all rounds together; a step on one part of a region
   //! counts as that part's share of the region's faces.
   int max_total_newton_iterations = 300;
