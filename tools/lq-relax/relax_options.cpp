@@ -23,6 +23,15 @@ void add_relax_options(CLI::App& app, relax::RelaxOptions& options, double& feat
                  "Share of the target squares' side that is s (or the sizing field) rather than the quad's own "
                  "fitted side, in [0, 1]")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--newton-iterations", options.newton_iterations,
+                 "Global projected Newton steps of every vertex whose quads are all valid, after the shape iterations "
+                 "and before the sweeps, each with a line search under the same bounds (0: none)")
+      ->capture_default_str()->check(cli::non_negative());
+  app.add_option("--jacobian-polish-passes", options.jacobian_polish_passes,
+                 "Passes after the sweeps over the vertices of quads below --keep-jacobian: each moves (compass search "
+                 "in its tangent plane, steps of 0.1 s down to 0.005 s) to raise the smallest scaled Jacobian of its "
+                 "quads, under the same bounds (0: none)")
+      ->capture_default_str()->check(cli::non_negative());
   app.add_option("--max-sweeps", options.max_sweeps, "Bound on the sweeps over all vertices (0: copy the input)")
       ->capture_default_str()->check(cli::non_negative());
   app.add_option("--full-sweeps", options.full_sweeps,

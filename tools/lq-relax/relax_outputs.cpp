@@ -21,13 +21,15 @@ nlohmann::json relaxation_json(const relax::RelaxStats& r) {
           {"fixed_vertices", r.fixed_vertices},     {"watched_input_samples", r.watched_samples},
           {"watched_cells", r.watched_cells},
           {"shape_iterations", r.shape_iterations},
-          {"shape_moves_taken_back", r.shape_taken_back}, {"sweeps", r.sweeps}, {"local_sweeps", r.local_sweeps},
+          {"shape_moves_taken_back", r.shape_taken_back}, {"newton_iterations", r.newton_iterations},
+          {"polish_passes", r.polish_passes}, {"polish_moves", r.polish_moves}, {"sweeps", r.sweeps}, {"local_sweeps", r.local_sweeps},
           {"accepted_steps", r.accepted_steps},     {"rejected_steps", r.rejected_steps},
           {"max_displacement_over_s", r.max_displacement},
           {"folded_corners_before", r.folded_corners_before}, {"folded_corners_after", r.folded_corners_after},
           {"quads_below_0.2", r.low_quads}, {"quads_below_0.2_forced", r.low_quads_forced},
           {"converged", r.converged},               {"seconds", r.seconds}, {"setup_seconds", r.setup_seconds}, {"cpu_seconds", r.cpu_seconds},
-          {"setup_cpu_seconds", r.setup_cpu_seconds}, {"shape_cpu_seconds", r.shape_cpu_seconds}};
+          {"setup_cpu_seconds", r.setup_cpu_seconds}, {"shape_cpu_seconds", r.shape_cpu_seconds},
+          {"newton_cpu_seconds", r.newton_cpu_seconds}};
 }
 
 nlohmann::json options_json(const relax::RelaxOptions& o) {
@@ -39,7 +41,8 @@ nlohmann::json options_json(const relax::RelaxOptions& o) {
           {"hausdorff_growth", o.hausdorff_growth},
           {"feature_angle_deg", o.feature_angle_deg}, {"reference_length", o.reference_length},
           {"shape_iterations", o.shape_iterations}, {"shape_damping", o.shape_damping},
-          {"shape_size_weight", o.shape_size_weight}, {"valence_targets", o.valence_targets},
+          {"shape_size_weight", o.shape_size_weight}, {"newton_iterations", o.newton_iterations},
+          {"jacobian_polish_passes", o.jacobian_polish_passes}, {"valence_targets", o.valence_targets},
           {"robust_angles", o.robust_angles}};
 }
 

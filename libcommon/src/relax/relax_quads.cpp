@@ -18,6 +18,7 @@
 #include "lq/relax/input_surface.h"
 #include "lq/relax/shape_solve.h"
 #include "lq/relax/square_fit.h"
+#include "lq/relax/tangent_newton.h"
 #include "lq/util/errors.h"
 #include "vertex_roles.h"
 
@@ -31,6 +32,14 @@ constexpr double kStillFraction = 1e-3;    // of s: a vertex moving less than th
 constexpr double kMaxStepFraction = 0.25;  // of s: one Newton step is at most this long
 constexpr double kLowJacobian = 0.2;
 constexpr double kRoundOff = 1e-9;         // of s: distances to the input below this are 0       // RelaxStats::low_quads counts quads below this
+constexpr double kPolishStart = 0.1;       // of s: the compass search's first step
+constexpr double kPolishEnd = 0.005;       // of s: and its last
+constexpr double kPolishGain = 1e-6;       // smallest rise of the scaled Jacobian that counts
+constexpr int kPolishSteps = 40;           // moves per vertex and pass, at most
+constexpr int kNewtonHalvings = 8;         // line search of the global Newton step: t, t/2, ... t/2^7
+// Levenberg shift of the global Newton system, relative to its mean diagonal: the projected
+// corner Hessians leave rigid motions of a free patch without curvature.
+constexpr double kNewtonDamping = 1e-3;
 
 // A quad corner the vertex belongs to: quad q, corner slot (0..3) of the vertex in it.
 struct Incidence {
@@ -53,13 +62,19 @@ class Relaxer {
   void freeze_quad_normals();
   bool has_folded_corner(int v) const;
   int count_folded_corners() const;
+  CornerEnergyParameters corner_parameters(double eps) const;
   double local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen::Vector3d* grad) const;
+  double local_hessian(int v, double eps, Eigen::Vector3d& grad, Eigen::Matrix3d& hess) const;
   bool acceptable(int v, const Eigen::Vector3d& y, double bound);
   Eigen::Vector3d project(int v, const Eigen::Vector3d& y, double reach, int* segment, SurfacePoint* where) const;
   bool center_within_limit(int q, int v, const Eigen::Vector3d& x, SurfacePoint& hint) const;
   int tangent_basis(int v, Eigen::Matrix<double, 3, 2>& basis) const;
   Eigen::Vector3d newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims, double* e0) const;
   bool relax_vertex(int v, double eps, bool over);
+  void move_vertex(int v, const Eigen::Vector3d& y, int segment, const SurfacePoint& where);
+  double incident_jacobian(int v, const Eigen::Vector3d& x) const;
+  bool polish_vertex(int v);
+  void polish_jacobians(RelaxStats& stats);
   bool try_step(int v, const Eigen::Vector3d& d, double bound, double eps, double e0, bool over);
   std::vector<char> low_quad_region() const;
   bool sweep(const std::vector<char>& active, const std::vector<char>& near_low, double eps, std::vector<char>& next,
@@ -69,6 +84,14 @@ class Relaxer {
   void shape_iterations(RelaxStats& stats);
   double shape_step(const ShapeSolve& solver, const std::vector<int>& quad_face, RelaxStats& stats);
   bool quad_acceptable(int q, const std::vector<Eigen::Vector3d>& x, SurfacePoint& center) const;
+  double quad_energy(int q, const std::vector<Eigen::Vector3d>& x) const;
+  bool newton_free(int v, const std::vector<char>& valid) const;
+  double newton_step(RelaxStats& stats);
+  void newton_iterations(RelaxStats& stats);
+  double commit(const std::vector<Eigen::Vector3d>& x, const std::vector<char>& moved, const std::vector<SurfacePoint>& where,
+                const std::vector<int>& segment, const std::vector<SurfacePoint>& center);
+  void take_back(const std::vector<int>& quads, std::vector<Eigen::Vector3d>& x, std::vector<char>& moved,
+                 std::vector<SurfacePoint>& center, RelaxStats& stats) const;
 
   const QuadMesh& quads_;
   const TriMesh& input_;
@@ -102,10 +125,13 @@ Relaxer::Relaxer(const QuadMesh& quads, const TriMesh& input, double s, const Re
   energy_.inverse_length2 = 1.0 / (l * l);
   energy_.size_weight = o.size_weight;
   energy_.aspect_weight = o.aspect_weight;
-  roles_ = classify_vertices(quads, input, surface_, curves_, 1e-6 * s);
   original_.resize(size_t(quads.vertices.rows()));
   for (size_t v = 0; v < original_.size(); ++v) original_[v] = quads.vertices.row(Eigen::Index(v)).transpose();
   pos_ = original_;
+  // One tree search per vertex: its foot point is the walks' first hint and decides its role.
+  where_.resize(pos_.size());
+  for (size_t v = 0; v < pos_.size(); ++v) where_[v] = surface_.closest(pos_[v]);
+  roles_ = classify_vertices(quads, input, where_, curves_, 1e-6 * s);
   build_incidence();
   // Right corners, except at interior vertices of k != 4 quads when asked: 360 / k degrees there.
   target_cos_.assign(pos_.size(), 0.0);
@@ -128,12 +154,8 @@ void Relaxer::build_incidence() {
   normal_.assign(nf, Eigen::Vector3d::Zero());
   center_where_.assign(nf, SurfacePoint{});
   deviation_limit_.assign(nf, 0.0);
-  where_.resize(pos_.size());
   std::vector<Eigen::Vector3d> input_normal(pos_.size());
-  for (size_t v = 0; v < pos_.size(); ++v) {
-    where_[v] = surface_.closest(pos_[v]);
-    input_normal[v] = surface_.normal(where_[v].face);
-  }
+  for (size_t v = 0; v < pos_.size(); ++v) input_normal[v] = surface_.normal(where_[v].face);
   double worst = 0;
   for (size_t q = 0; q < nf; ++q) {
     const auto& f = quads_.faces[q];
@@ -212,14 +234,20 @@ int Relaxer::count_folded_corners() const {
   return folded;
 }
 
-// The energy of the corners that contain v (its own corner and the two next to it in each quad)
-// with v at x, and its gradient with respect to x.
-double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen::Vector3d* grad) const {
+// The corner energy's parameters: eps > 0 while untangling, the smoothing weights otherwise.
+CornerEnergyParameters Relaxer::corner_parameters(double eps) const {
   CornerEnergyParameters p = energy_;
   p.epsilon = eps;
   // The size term helps untangling find room; shape improvement mostly asks for right angles.
   if (!(eps > 0)) p.size_weight = options_.smoothing_size_weight;
   if (!(eps > 0)) p.robust_delta = options_.robust_angles;
+  return p;
+}
+
+// The energy of the corners that contain v (its own corner and the two next to it in each quad)
+// with v at x, and its gradient with respect to x.
+double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen::Vector3d* grad) const {
+  CornerEnergyParameters p = corner_parameters(eps);
   double e = 0;
   if (grad) grad->setZero();
   for (const Incidence& in : incident_[size_t(v)]) {
@@ -240,6 +268,45 @@ double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen:
       if (d == 0) *grad -= g1 + g2;  // v is the corner: both edges start at it
       else if (d == -1) *grad += g1;  // v is the next vertex of the corner before it
       else *grad += g2;               // v is the previous vertex of the corner after it
+    }
+  }
+  return e;
+}
+
+// The same energy at v's position with its exact gradient and Hessian with respect to v
+// (corner_energy_hessian: the blocks of the corner's edges that v's position enters).
+double Relaxer::local_hessian(int v, double eps, Eigen::Vector3d& grad, Eigen::Matrix3d& hess) const {
+  CornerEnergyParameters p = corner_parameters(eps);
+  const Eigen::Vector3d x = pos_[size_t(v)];
+  double e = 0;
+  grad.setZero();
+  hess.setZero();
+  Eigen::Matrix<double, 6, 1> g;
+  Eigen::Matrix<double, 6, 6> H;
+  for (const Incidence& in : incident_[size_t(v)]) {
+    const Eigen::Vector3d& n = normal_[size_t(in.quad)];
+    for (int d = -1; d <= 1; ++d) {
+      const int j = in.slot + 4 + d;
+      const Eigen::Vector3d a = corner_point(in.quad, j, v, x), b = corner_point(in.quad, j + 1, v, x),
+                            c = corner_point(in.quad, j + 3, v, x);
+      const int corner = quads_.faces[size_t(in.quad)][size_t(j & 3)];
+      const double l = target_length_[size_t(corner)];
+      p.inverse_length2 = 1.0 / (l * l);
+      p.target_cos = target_cos_[size_t(corner)];
+      const double f = corner_energy_hessian(b - a, c - a, n, p, g, H);
+      if (!std::isfinite(f)) return f;
+      e += f;
+      if (d == 0) {  // v is the corner: e1 = b - x, e2 = c - x
+        grad -= g.head<3>() + g.tail<3>();
+        hess += H.topLeftCorner<3, 3>() + H.topRightCorner<3, 3>() + H.bottomLeftCorner<3, 3>() +
+                H.bottomRightCorner<3, 3>();
+      } else if (d == -1) {  // v is the next vertex of the corner before it: e1 = x - a
+        grad += g.head<3>();
+        hess += H.topLeftCorner<3, 3>();
+      } else {  // v is the previous vertex of the corner after it: e2 = x - a
+        grad += g.tail<3>();
+        hess += H.bottomRightCorner<3, 3>();
+      }
     }
   }
   return e;
@@ -309,22 +376,19 @@ int Relaxer::tangent_basis(int v, Eigen::Matrix<double, 3, 2>& basis) const {
   return 2;
 }
 
-// Newton direction in the basis, with the Hessian from forward differences of the exact
-// gradient and its eigenvalues clamped positive (a descent direction even where it is indefinite).
+// Newton direction in the basis, with the exact Hessian (local_hessian) and its eigenvalues
+// clamped positive (a descent direction even where it is indefinite).
 Eigen::Vector3d Relaxer::newton_direction(int v, double eps, const Eigen::Matrix<double, 3, 2>& basis, int dims,
                                           double* e0) const {
-  const Eigen::Vector3d x = pos_[size_t(v)];
   Eigen::Vector3d g3;
-  *e0 = local_energy(v, x, eps, &g3);
+  Eigen::Matrix3d H3;
+  *e0 = local_hessian(v, eps, g3, H3);
   if (!std::isfinite(*e0)) return Eigen::Vector3d::Zero();
   Eigen::Vector2d g = Eigen::Vector2d::Zero();
   Eigen::Matrix2d H = Eigen::Matrix2d::Identity();
-  const double h = 1e-4 * s_;
   for (int j = 0; j < dims; ++j) {
     g[j] = basis.col(j).dot(g3);
-    Eigen::Vector3d gp;
-    if (!std::isfinite(local_energy(v, x + h * basis.col(j), eps, &gp))) return Eigen::Vector3d::Zero();  // at the barrier
-    for (int i = 0; i < dims; ++i) H(i, j) = basis.col(i).dot(gp - g3) / h;
+    for (int i = 0; i < dims; ++i) H(i, j) = basis.col(i).dot(H3 * basis.col(j));
   }
   Eigen::Vector2d step;
   if (dims == 1) {
@@ -372,15 +436,98 @@ bool Relaxer::try_step(int v, const Eigen::Vector3d& d, double bound, double eps
     SurfacePoint where;
     const Eigen::Vector3d y = project(v, x + t * d, 2 * t * d.norm() + kStillFraction * s_, &segment, &where);
     if (!(local_energy(v, y, eps, nullptr) < e0) || !acceptable(v, y, bound)) continue;
-    pos_[size_t(v)] = y;
-    coverage_.update(v, [&](int w) { return pos_[size_t(w)]; });
-    roles_.segment[size_t(v)] = segment;
-    if (where.face >= 0) where_[size_t(v)] = where;
-    for (size_t k = 0; k < incident_[size_t(v)].size(); ++k)
-      center_where_[size_t(incident_[size_t(v)][k].quad)] = trial_center_[k];
+    move_vertex(v, y, segment, where);
     return true;
   }
   return false;
+}
+
+// v goes to y, a position acceptable() has just accepted (its quads' centre foot points are in
+// trial_center_), on curve segment `segment` or at input point `where`.
+void Relaxer::move_vertex(int v, const Eigen::Vector3d& y, int segment, const SurfacePoint& where) {
+  pos_[size_t(v)] = y;
+  coverage_.update(v, [&](int w) { return pos_[size_t(w)]; });
+  roles_.segment[size_t(v)] = segment;
+  if (where.face >= 0) where_[size_t(v)] = where;
+  for (size_t k = 0; k < incident_[size_t(v)].size(); ++k)
+    center_where_[size_t(incident_[size_t(v)][k].quad)] = trial_center_[k];
+}
+
+// The smallest scaled Jacobian of v's quads with v at x.
+double Relaxer::incident_jacobian(int v, const Eigen::Vector3d& x) const {
+  double j = 1;
+  for (const Incidence& in : incident_[size_t(v)]) j = std::min(j, quad_jacobian_with(in.quad, v, x));
+  return j;
+}
+
+// Compass search of v's position for the largest smallest scaled Jacobian of its quads: trial
+// steps in 8 tangent directions (2 along a curve) of kPolishStart * s, halved down to
+// kPolishEnd * s; the best trial that raises it and passes every bound is taken, and the
+// search goes on at that step length (at most kPolishSteps moves). The energy is not asked: this
+// serves the worst quads only.
+// True if v moved.
+bool Relaxer::polish_vertex(int v) {
+  Eigen::Matrix<double, 3, 2> basis;
+  const int dims = tangent_basis(v, basis);
+  if (dims == 0) return false;
+  const int directions = dims == 2 ? 8 : 2;
+  const double bound = options_.max_displacement * s_;
+  double best = incident_jacobian(v, pos_[size_t(v)]);
+  bool moved = false;
+  int taken_steps = 0;
+  for (double t = kPolishStart * s_; t >= kPolishEnd * s_ && taken_steps < kPolishSteps;) {
+    struct Trial {
+      double jacobian;
+      Eigen::Vector3d y;
+      int segment;
+      SurfacePoint where;
+    };
+    std::vector<Trial> trials;
+    for (int k = 0; k < directions; ++k) {
+      const double angle = 2 * M_PI * k / directions;
+      const Eigen::Vector3d d = dims == 2 ? Eigen::Vector3d(std::cos(angle) * basis.col(0) + std::sin(angle) * basis.col(1))
+                                          : Eigen::Vector3d((k == 0 ? 1.0 : -1.0) * basis.col(0));
+      Trial trial;
+      trial.segment = roles_.segment[size_t(v)];
+      trial.y = project(v, pos_[size_t(v)] + t * d, 2 * t + kStillFraction * s_, &trial.segment, &trial.where);
+      trial.jacobian = incident_jacobian(v, trial.y);
+      if (trial.jacobian > best + kPolishGain) trials.push_back(trial);
+    }
+    std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.jacobian > b.jacobian; });
+    bool taken = false;
+    for (const Trial& trial : trials) {
+      if (!acceptable(v, trial.y, bound)) continue;
+      move_vertex(v, trial.y, trial.segment, trial.where);
+      best = trial.jacobian;
+      taken = moved = true;
+      ++taken_steps;
+      break;
+    }
+    if (!taken) t *= 0.5;
+  }
+  return moved;
+}
+
+// After the sweeps, up to jacobian_polish_passes passes of polish_vertex() over the vertices of
+// the quads still below keep_jacobian: the smallest scaled Jacobian is what the sweeps' energy
+// only asks for on average.
+void Relaxer::polish_jacobians(RelaxStats& stats) {
+  freeze_quad_normals();
+  for (int pass = 0; pass < options_.jacobian_polish_passes; ++pass) {
+    ++stats.polish_passes;
+    std::vector<char> visit(pos_.size(), 0);
+    for (size_t q = 0; q < quads_.faces.size(); ++q) {
+      if (quads_.faces[q].size() != 4 || quad_jacobian_with(int(q), -1, {}) >= options_.keep_jacobian) continue;
+      for (int w : quads_.faces[q]) visit[size_t(w)] = roles_.role[size_t(w)] != VertexRole::Fixed;
+    }
+    bool any = false;
+    for (size_t v = 0; v < pos_.size(); ++v)
+      if (visit[v] && polish_vertex(int(v))) {
+        any = true;
+        ++stats.polish_moves;
+      }
+    if (!any) break;
+  }
 }
 
 // Quads left below the reporting threshold, and of those the ones whose connectivity or
@@ -456,9 +603,18 @@ double Relaxer::shape_step(const ShapeSolve& solver, const std::vector<int>& qua
     moved[v] = 1;
   }
   std::vector<SurfacePoint> center = center_where_;
+  take_back(quad_face, x, moved, center, stats);
+  return commit(x, moved, where, segment, center);
+}
+
+// Every vertex of a quad (of `quads`) that breaks a bound with the vertices at x goes back to
+// where it was, until no quad does (taking back moves only returns quads to a state that was
+// acceptable). `center` gets the accepted quads' centre foot points.
+void Relaxer::take_back(const std::vector<int>& quads, std::vector<Eigen::Vector3d>& x, std::vector<char>& moved,
+                        std::vector<SurfacePoint>& center, RelaxStats& stats) const {
   for (bool again = true; again;) {
     again = false;
-    for (int q : quad_face) {
+    for (int q : quads) {
       const auto& f = quads_.faces[size_t(q)];
       if (!(moved[size_t(f[0])] || moved[size_t(f[1])] || moved[size_t(f[2])] || moved[size_t(f[3])])) continue;
       if (quad_acceptable(q, x, center[size_t(q)])) continue;
@@ -472,6 +628,12 @@ double Relaxer::shape_step(const ShapeSolve& solver, const std::vector<int>& qua
       again = true;
     }
   }
+}
+
+// The moved vertices go to x (with their curve segments and foot points); returns the largest move.
+double Relaxer::commit(const std::vector<Eigen::Vector3d>& x, const std::vector<char>& moved,
+                       const std::vector<SurfacePoint>& where, const std::vector<int>& segment,
+                       const std::vector<SurfacePoint>& center) {
   double largest = 0;
   for (size_t v = 0; v < pos_.size(); ++v) {
     if (!moved[v]) continue;
@@ -484,6 +646,107 @@ double Relaxer::shape_step(const ShapeSolve& solver, const std::vector<int>& qua
   for (size_t v = 0; v < pos_.size(); ++v)
     if (moved[v]) coverage_.update(int(v), [&](int w) { return pos_[size_t(w)]; });
   return largest;
+}
+
+// The smoothing energy (eps = 0) of quad q's four corners with the vertices at x: +infinity when
+// a corner is folded about the quad's reference normal.
+double Relaxer::quad_energy(int q, const std::vector<Eigen::Vector3d>& x) const {
+  CornerEnergyParameters p = corner_parameters(0.0);
+  const auto& f = quads_.faces[size_t(q)];
+  double e = 0;
+  for (int j = 0; j < 4; ++j) {
+    const int corner = f[size_t(j)];
+    const Eigen::Vector3d& a = x[size_t(corner)];
+    const double l = target_length_[size_t(corner)];
+    p.inverse_length2 = 1.0 / (l * l);
+    p.target_cos = target_cos_[size_t(corner)];
+    e += corner_energy(x[size_t(f[size_t((j + 1) & 3)])] - a, x[size_t(f[size_t((j + 3) & 3)])] - a,
+                       normal_[size_t(q)], p);
+  }
+  return e;
+}
+
+// Whether the global step may move v: it moves, and every quad around it has all corners valid.
+bool Relaxer::newton_free(int v, const std::vector<char>& valid) const {
+  if (roles_.role[size_t(v)] == VertexRole::Fixed || incident_[size_t(v)].empty()) return false;
+  for (const Incidence& in : incident_[size_t(v)])
+    if (!valid[size_t(in.quad)]) return false;
+  return true;
+}
+
+// One global projected Newton step (tangent_newton.h) of the vertices whose quads are all valid,
+// then a line search on the step's length: every trial position projected back onto the input
+// (or the curve), the moves that break a bound taken back as in the shape step, and the trial
+// kept only if the energy of the quads it touches decreases. Returns the largest move kept.
+double Relaxer::newton_step(RelaxStats& stats) {
+  freeze_quad_normals();
+  const size_t nf = quads_.faces.size();
+  std::vector<char> valid(nf, 0);
+  for (size_t q = 0; q < nf; ++q) valid[q] = quads_.faces[q].size() == 4 && std::isfinite(quad_energy(int(q), pos_));
+  TangentNewton system(int(pos_.size()));
+  std::vector<char> free(pos_.size(), 0);
+  for (size_t v = 0; v < pos_.size(); ++v) {
+    if (!newton_free(int(v), valid)) continue;
+    Eigen::Matrix<double, 3, 2> basis;
+    const int dims = tangent_basis(int(v), basis);
+    if (dims == 0) continue;
+    system.set_basis(int(v), basis, dims);
+    free[v] = 1;
+  }
+  std::vector<int> touched;
+  CornerEnergyParameters p = corner_parameters(0.0);
+  Eigen::Matrix<double, 6, 1> g;
+  Eigen::Matrix<double, 6, 6> H;
+  for (size_t q = 0; q < nf; ++q) {
+    if (!valid[q]) continue;
+    const auto& f = quads_.faces[q];
+    if (!(free[size_t(f[0])] || free[size_t(f[1])] || free[size_t(f[2])] || free[size_t(f[3])])) continue;
+    touched.push_back(int(q));
+    for (int j = 0; j < 4; ++j) {
+      const int a = f[size_t(j)], b = f[size_t((j + 1) & 3)], c = f[size_t((j + 3) & 3)];
+      const double l = target_length_[size_t(a)];
+      p.inverse_length2 = 1.0 / (l * l);
+      p.target_cos = target_cos_[size_t(a)];
+      corner_energy_hessian(pos_[size_t(b)] - pos_[size_t(a)], pos_[size_t(c)] - pos_[size_t(a)], normal_[q], p, g, H);
+      system.add_corner(a, b, c, g, H);
+    }
+  }
+  const std::vector<Eigen::Vector3d> d = system.solve(kNewtonDamping);
+  double longest = 0;
+  for (const Eigen::Vector3d& dv : d) longest = std::max(longest, dv.norm());
+  if (!(longest > kStillFraction * s_)) return 0;
+  double e0 = 0;
+  for (int q : touched) e0 += quad_energy(q, pos_);
+  const double bound = std::min(options_.max_displacement, options_.smoothing_displacement) * s_;
+  double t = std::min(1.0, kMaxStepFraction * s_ / longest);
+  for (int k = 0; k < kNewtonHalvings; ++k, t *= 0.5) {
+    std::vector<Eigen::Vector3d> x = pos_;
+    std::vector<SurfacePoint> where = where_;
+    std::vector<int> segment = roles_.segment;
+    std::vector<char> moved(pos_.size(), 0);
+    for (size_t v = 0; v < pos_.size(); ++v) {
+      const double step = t * d[v].norm();
+      if (!free[v] || !(step > 0)) continue;
+      const Eigen::Vector3d y = project(int(v), pos_[v] + t * d[v], 2 * step + kStillFraction * s_, &segment[v], &where[v]);
+      if ((y - original_[v]).norm() > bound) continue;
+      x[v] = y;
+      moved[v] = 1;
+    }
+    std::vector<SurfacePoint> center = center_where_;
+    take_back(touched, x, moved, center, stats);
+    double e1 = 0;
+    for (int q : touched) e1 += quad_energy(q, x);
+    if (!(e1 < e0)) continue;
+    return commit(x, moved, where, segment, center);
+  }
+  return 0;
+}
+
+void Relaxer::newton_iterations(RelaxStats& stats) {
+  for (int it = 0; it < options_.newton_iterations; ++it) {
+    ++stats.newton_iterations;
+    if (newton_step(stats) < kStillFraction * s_) break;
+  }
 }
 
 void Relaxer::shape_iterations(RelaxStats& stats) {
@@ -588,7 +851,11 @@ QuadMesh Relaxer::run(const Progress& progress, RelaxStats& stats) {
   const std::clock_t c0 = std::clock();
   shape_iterations(stats);
   stats.shape_cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  const std::clock_t c1 = std::clock();
+  newton_iterations(stats);
+  stats.newton_cpu_seconds = double(std::clock() - c1) / CLOCKS_PER_SEC;
   sweeps(progress, stats);
+  polish_jacobians(stats);
   freeze_quad_normals();
   stats.folded_corners_after = count_folded_corners();
   count_low_quads(stats);
@@ -617,6 +884,8 @@ void check_options(double s, const RelaxOptions& o) {
   if (o.shape_iterations < 0) throw InputError("relax: the number of shape iterations must be >= 0");
   if (!(o.shape_damping > 0)) throw InputError("relax: the shape step's damping must be > 0");
   if (!(o.shape_size_weight >= 0 && o.shape_size_weight <= 1)) throw InputError("relax: the shape size weight must be in [0, 1]");
+  if (o.jacobian_polish_passes < 0) throw InputError("relax: the number of polish passes must be >= 0");
+  if (o.newton_iterations < 0) throw InputError("relax: the number of Newton iterations must be >= 0");
 }
 
 }  // namespace

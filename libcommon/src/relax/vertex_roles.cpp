@@ -56,7 +56,7 @@ CurveHit curve_at(const TriMesh& input, const FeatureCurves& curves, const Surfa
 
 }  // namespace
 
-VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const InputSurface& surface,
+VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const std::vector<SurfacePoint>& feet,
                               const FeatureCurves& curves, double tolerance) {
   const size_t n = size_t(quads.vertices.rows());
   VertexRoles r;
@@ -73,7 +73,7 @@ VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const
       continue;
     }
     const Eigen::Vector3d x = quads.vertices.row(Eigen::Index(v)).transpose();
-    const CurveHit hit = curve_at(input, curves, surface.closest(x), x, tolerance);
+    const CurveHit hit = curve_at(input, curves, feet[v], x, tolerance);
     const bool on_input_boundary = hit.curve >= 0 && curves.curves[size_t(hit.curve)].boundary;
     if (hit.corner || (boundary[v] && !on_input_boundary)) {
       r.role[v] = VertexRole::Fixed;

@@ -19,10 +19,11 @@ struct VertexRoles {
   std::vector<int> curve, segment;
 };
 
-//! \brief Classify the vertices of `quads`. A vertex is on a curve (or at a corner) when it lies
-//! within `tolerance` (model units) of it. Quad mesh boundary vertices must be on an input
-//! boundary curve to move; vertices of non-quad faces and isolated vertices stay put.
-VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const InputSurface& surface,
+//! \brief Classify the vertices of `quads`, given each vertex's closest input point `feet`
+//! (InputSurface::closest). A vertex is on a curve (or at a corner) when it lies within
+//! `tolerance` (model units) of it. Quad mesh boundary vertices must be on an input boundary
+//! curve to move; vertices of non-quad faces and isolated vertices stay put.
+VertexRoles classify_vertices(const QuadMesh& quads, const TriMesh& input, const std::vector<SurfacePoint>& feet,
                               const FeatureCurves& curves, double tolerance);
 
 }  // namespace lq::relax

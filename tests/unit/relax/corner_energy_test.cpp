@@ -141,5 +141,44 @@ TEST(QuadQuality, CornerJacobianIsTheSignedSine) {
   EXPECT_NEAR(quad_normal(sq).normalized().z(), 1.0, 1e-15);
 }
 
+TEST(CornerEnergy, HessianMatchesFiniteDifferencesOfTheGradient) {
+  const Eigen::Vector3d e1(0.9, 0.2, 0.1), e2(-0.3, 1.2, -0.05), n = Eigen::Vector3d(0.1, -0.05, 1).normalized();
+  for (double eps : {0.0, 0.5})
+    for (double robust : {0.0, 0.05})
+      for (double target_cos : {0.0, std::cos(2 * M_PI / 3)})
+        for (const Eigen::Vector3d& b : {Eigen::Vector3d(e2.x(), -e2.y(), e2.z()), e2}) {  // folded and valid
+          if (eps == 0 && e1.cross(b).dot(n) <= 0) continue;
+          CornerEnergyParameters p;
+          p.inverse_length2 = 1 / 1.3;
+          p.size_weight = 0.4;
+          p.aspect_weight = 0.25;
+          p.epsilon = eps;
+          p.robust_delta = robust;
+          p.target_cos = target_cos;
+          Eigen::Matrix<double, 6, 1> g;
+          Eigen::Matrix<double, 6, 6> H;
+          const double f = corner_energy_hessian(e1, b, n, p, g, H);
+          Eigen::Vector3d g1, g2;
+          EXPECT_NEAR(f, corner_energy(e1, b, n, p, &g1, &g2), 1e-12);
+          EXPECT_LT((g.head<3>() - g1).norm() + (g.tail<3>() - g2).norm(), 1e-12);
+          const double h = 1e-6;
+          for (int k = 0; k < 6; ++k) {
+            const Eigen::Vector3d d = Eigen::Vector3d::Unit(k % 3) * h;
+            Eigen::Vector3d p1, p2, m1, m2;
+            corner_energy(k < 3 ? Eigen::Vector3d(e1 + d) : e1, k < 3 ? b : Eigen::Vector3d(b + d), n, p, &p1, &p2);
+            corner_energy(k < 3 ? Eigen::Vector3d(e1 - d) : e1, k < 3 ? b : Eigen::Vector3d(b - d), n, p, &m1, &m2);
+            Eigen::Matrix<double, 6, 1> column;
+            column << (p1 - m1) / (2 * h), (p2 - m2) / (2 * h);
+            EXPECT_LT((H.col(k) - column).norm(), 1e-5 * (1 + column.norm()))
+                << "eps " << eps << " robust " << robust << " cos " << target_cos << " column " << k;
+          }
+          EXPECT_LT((H - H.transpose()).norm(), 1e-12);
+        }
+  CornerEnergyParameters p;
+  Eigen::Matrix<double, 6, 1> g;
+  Eigen::Matrix<double, 6, 6> H;
+  EXPECT_TRUE(std::isinf(corner_energy_hessian({1, 0, 0}, {0, -1, 0}, kZ, p, g, H)));  // the barrier
+}
+
 }  // namespace
 }  // namespace lq::relax

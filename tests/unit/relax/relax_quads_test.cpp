@@ -75,6 +75,61 @@ TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
   EXPECT_LT(element_quality(out, h).angle_deviation_max_deg, 0.5);
 }
 
+TEST(RelaxQuads, GlobalNewtonStepsAloneRelaxTheJitteredGridToTheRegularGrid) {
+  // The same minimizer as the sweeps', reached by the global projected Newton steps alone (no
+  // sweep, no shape iteration): every vertex moves at once, so tens of steps do what takes the
+  // single-vertex sweeps hundreds.
+  const int n = 8;
+  const double h = 0.125;
+  const QuadMesh regular = quad_grid(n, h);
+  const QuadMesh jittered = jittered_grid(n, h);
+  const TriMesh plane = test::make_grid(4, 4, 1.0, 1.0);
+  RelaxOptions o;
+  o.shape_iterations = 0;
+  o.max_sweeps = 0;
+  o.newton_iterations = 40;
+  o.smoothing_size_weight = 0.5;
+  o.aspect_weight = 0.2;
+  RelaxStats st;
+  const QuadMesh out = relax_quads(jittered, plane, h, o, {}, &st);
+  EXPECT_EQ(out.faces, jittered.faces);
+  EXPECT_GT(st.newton_iterations, 0);
+  EXPECT_LT(st.newton_iterations, 40) << "stops once no vertex moves by 1e-3 s";
+  for (Eigen::Index v = 0; v < out.vertices.rows(); ++v)
+    EXPECT_LT((out.vertices.row(v) - regular.vertices.row(v)).norm(), 1e-2 * h) << "vertex " << v;
+  EXPECT_LE(max_displacement(out, jittered), o.smoothing_displacement * h + 1e-12);
+  EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.999);
+}
+
+TEST(RelaxQuads, JacobianPolishAloneReturnsAMovedVertexToTheRegularGrid) {
+  // One interior vertex of a regular grid moved by (0.3 h, 0.25 h): its four quads are the worst
+  // (below keep_jacobian, raised to 0.9 for them to count), and the position that maximizes their smallest scaled Jacobian is the
+  // regular one (four squares, 1). The polish finds it without a sweep, to its last step length.
+  const int n = 6;
+  const double h = 0.125;
+  const QuadMesh regular = quad_grid(n, h);
+  QuadMesh moved = regular;
+  const int v = 3 * (n + 1) + 3;
+  moved.vertices(v, 0) += 0.3 * h;
+  moved.vertices(v, 1) += 0.25 * h;
+  const TriMesh plane = test::make_grid(4, 4, 0.75, 0.75);
+  RelaxOptions o;
+  o.shape_iterations = 0;
+  o.max_sweeps = 0;
+  o.jacobian_polish_passes = 2;
+  o.keep_jacobian = 0.9;
+  const double before = element_quality(moved, h).scaled_jacobian_min;
+  ASSERT_LT(before, o.keep_jacobian);
+  RelaxStats st;
+  const QuadMesh out = relax_quads(moved, plane, h, o, {}, &st);
+  EXPECT_EQ(out.faces, moved.faces);
+  EXPECT_GT(st.polish_moves, 0);
+  EXPECT_LT((out.vertices.row(v) - regular.vertices.row(v)).norm(), 0.02 * h);
+  EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.95) << "before " << before;
+  o.jacobian_polish_passes = 0;
+  EXPECT_EQ(relax_quads(moved, plane, h, o).vertices, moved.vertices) << "nothing moves without the polish";
+}
+
 TEST(RelaxQuads, ShapeIterationsAloneRelaxTheJitteredGridToTheRegularGrid) {
   // Squares of side h are the regular grid's quads exactly: it is the one minimizer of the
   // global step's energy with the corners fixed and the sides' vertices on their sides, and the

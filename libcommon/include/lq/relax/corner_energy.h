@@ -40,6 +40,15 @@ struct CornerEnergyParameters {
 double corner_energy(const Eigen::Vector3d& e1, const Eigen::Vector3d& e2, const Eigen::Vector3d& n,
                      const CornerEnergyParameters& p, Eigen::Vector3d* g1 = nullptr, Eigen::Vector3d* g2 = nullptr);
 
+//! \brief Gradient and Hessian of the corner energy with respect to (e1, e2) (6 unknowns, e1
+//! first), exact (the energy is a function of |e1|², |e2|², e1 . e2 and D, each quadratic in the
+//! edges, so the chain rule closes in a few terms); what a Newton step of a vertex needs without
+//! finite differences. The value is returned; +infinity (g, H untouched) when eps = 0 and D <= 0.
+//! The gradient equals corner_energy()'s.
+double corner_energy_hessian(const Eigen::Vector3d& e1, const Eigen::Vector3d& e2, const Eigen::Vector3d& n,
+                             const CornerEnergyParameters& p, Eigen::Matrix<double, 6, 1>& g,
+                             Eigen::Matrix<double, 6, 6>& H);
+
 //! \brief The smallest value of the energy (a right corner with legs l): 1 + 2 w.
 inline double corner_energy_minimum(const CornerEnergyParameters& p) { return 1.0 + 2.0 * p.size_weight; }
 

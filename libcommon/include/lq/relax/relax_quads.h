@@ -63,6 +63,12 @@ struct RelaxOptions {
   double shape_damping = 0.5;      //!< mu of shape_solve.h: larger takes shorter global steps
   //! Share of the target squares' side that is the reference length (the rest is the fitted side)
   double shape_size_weight = 0.0;
+  //! Global projected Newton steps of all valid vertices at once after the shape iterations and
+  //! before the sweeps (tangent_newton.h), each with a line search under the same bounds; 0: none
+  int newton_iterations = 0;
+  //! Passes after the sweeps over the vertices of quads below keep_jacobian, each vertex moved
+  //! by a compass search to raise the smallest scaled Jacobian of its quads (same bounds); 0: none
+  int jacobian_polish_passes = 0;
   //! Corners at an interior vertex of k != 4 quads aim at 360 / k degrees (corner_energy.h), not 90
   bool valence_targets = false;
   //! > 0: while smoothing valid corners, the shape term grows like |angle - target| (smoothed by
@@ -78,7 +84,10 @@ struct RelaxStats {
   int watched_samples = 0;   //!< input samples the Hausdorff bound checks (coverage_guard.h)
   int watched_cells = 0;     //!< the cells they are checked in
   int shape_iterations = 0;  //!< local/global shape iterations run
-  long shape_taken_back = 0; //!< vertex moves of the shape iterations taken back (a bound broken)
+  long shape_taken_back = 0; //!< vertex moves of the shape and Newton iterations taken back (a bound broken)
+  int newton_iterations = 0; //!< global Newton iterations run
+  int polish_passes = 0;     //!< passes of the scaled Jacobian polish run
+  long polish_moves = 0;     //!< vertex moves of the polish
   int sweeps = 0;            //!< sweeps run
   int local_sweeps = 0;      //!< of those, sweeps over the low quads' region only (after full_sweeps)
   long accepted_steps = 0;   //!< vertex moves accepted
@@ -92,6 +101,7 @@ struct RelaxStats {
   double setup_seconds = 0;  //!< of `seconds`: the set-up on the input (closest-point search, curves, roles)
   double setup_cpu_seconds = 0;  //!< of `cpu_seconds`: the set-up
   double shape_cpu_seconds = 0;  //!< of `cpu_seconds`: the shape iterations
+  double newton_cpu_seconds = 0; //!< of `cpu_seconds`: the global Newton iterations
   double seconds = 0;        //!< wall time of the relaxation (without reading and quality figures)
   double cpu_seconds = 0;    //!< processor time of the same (single-threaded: wall time on an idle machine)
 };
