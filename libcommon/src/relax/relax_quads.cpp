@@ -711,14 +711,18 @@ double Relaxer::newton_step(RelaxStats& stats) {
       system.add_corner(a, b, c, g, H);
     }
   }
-  const std::vector<Eigen::Vector3d> d = system.solve(kNewtonDamping);
+  std::vector<Eigen::Vector3d> d = system.solve(kNewtonDamping);
   double longest = 0;
   for (const Eigen::Vector3d& dv : d) longest = std::max(longest, dv.norm());
   if (!(longest > kStillFraction * s_)) return 0;
   double e0 = 0;
   for (int q : touched) e0 += quad_energy(q, pos_);
   const double bound = std::min(options_.max_displacement, options_.smoothing_displacement) * s_;
-  double t = std::min(1.0, kMaxStepFraction * s_ / longest);
+  // Each vertex's step is clipped to kMaxStepFraction * s on its own: one vertex with a long step
+  // (a nearly free direction) does not shorten everyone's.
+  for (Eigen::Vector3d& dv : d)
+    if (dv.norm() > kMaxStepFraction * s_) dv *= kMaxStepFraction * s_ / dv.norm();
+  double t = 1.0;
   for (int k = 0; k < kNewtonHalvings; ++k, t *= 0.5) {
     std::vector<Eigen::Vector3d> x = pos_;
     std::vector<SurfacePoint> where = where_;

@@ -1,9 +1,16 @@
 #include "lq/relax/tangent_newton.h"
 
+#include <Eigen/Cholesky>  // LDLT
 #include <Eigen/Eigenvalues>
-#include <Eigen/SparseCholesky>
+#include <Eigen/IterativeLinearSolvers>
 
 namespace lq::relax {
+namespace {
+
+constexpr double kTolerance = 1e-3;  // relative residual of the inexact Newton solve
+constexpr int kIterations = 200;     // conjugate-gradient iterations, at most
+
+}  // namespace
 
 TangentNewton::TangentNewton(int vertices)
     : basis_(size_t(vertices), Eigen::Matrix<double, 3, 2>::Zero()), dims_(size_t(vertices), 0),
@@ -42,9 +49,14 @@ void TangentNewton::add_corner(int at, int next, int prev, const Eigen::Matrix<d
   const Eigen::Matrix<double, 6, 1> gr = T.transpose() * g;
   Eigen::Matrix<double, 6, 6> Hr = T.transpose() * H * T;
   Hr = 0.5 * (Hr + Hr.transpose()).eval();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(Hr);
-  const Eigen::Matrix<double, 6, 1> lambda = es.eigenvalues().cwiseMax(0.0);
-  Hr = es.eigenvectors() * lambda.asDiagonal() * es.eigenvectors().transpose();
+  // Many corners are convex already (a pivoted LDL^T with no negative pivot; unused directions
+  // are zero rows): only the others pay for the eigen-decomposition.
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(Hr);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(Hr);
+    const Eigen::Matrix<double, 6, 1> lambda = es.eigenvalues().cwiseMax(0.0);
+    Hr = es.eigenvectors() * lambda.asDiagonal() * es.eigenvectors().transpose();
+  }
   for (int k = 0; k < 3; ++k) {
     const size_t v = size_t(vertex[k]);
     for (int i = 0; i < dims_[v]; ++i) {
@@ -71,12 +83,17 @@ std::vector<Eigen::Vector3d> TangentNewton::solve(double damping) {
   Eigen::SparseMatrix<double> I(n, n);
   I.setIdentity();
   K += shift * I;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+  // An inexact Newton step is enough (the line search follows): conjugate gradients with the
+  // diagonal as preconditioner, to a relative residual of kTolerance or kIterations iterations.
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+  cg.setTolerance(kTolerance);
+  cg.setMaxIterations(kIterations);
+  cg.compute(K);
   const Eigen::VectorXd g = gradient_;
   gradient_.setZero();
-  if (ldlt.info() != Eigen::Success) return d;
-  const Eigen::VectorXd x = ldlt.solve(-g);
-  if (ldlt.info() != Eigen::Success || !x.allFinite()) return d;
+  if (cg.info() != Eigen::Success) return d;
+  const Eigen::VectorXd x = cg.solve(-g);
+  if (!x.allFinite()) return d;
   for (size_t v = 0; v < basis_.size(); ++v)
     for (int i = 0; i < dims_[v]; ++i) d[v] += x[first_[v] + i] * basis_[v].col(i);
   return d;

@@ -27,8 +27,9 @@ class TangentNewton {
   //! energy's gradient g and Hessian H with respect to (e1, e2) (corner_energy_hessian()).
   void add_corner(int at, int next, int prev, const Eigen::Matrix<double, 6, 1>& g, const Eigen::Matrix<double, 6, 6>& H);
   //! \brief The step d minimizing g . d + d^T (H + damping * mean(diag H) * I) d / 2 over the
-  //! tangent directions (model units per vertex; zero for fixed vertices). Clears the corners.
-  //! Returns all zeros if no vertex moves or the system cannot be factored.
+  //! tangent directions (model units per vertex; zero for fixed vertices), solved inexactly
+  //! (conjugate gradients to a relative residual of 1e-3). Clears the corners. Returns all zeros
+  //! if no vertex moves or the solve fails.
   std::vector<Eigen::Vector3d> solve(double damping);
   //! \brief Number of free directions (unknowns) set.
   int unknowns() const { return unknowns_; }
