@@ -43,9 +43,9 @@ struct RelaxOptions {
   //! try this multiple of the Newton step (successive over-relaxation), then the Newton step and
   //! its halvings; in [1, 2), 1: plain (opt-in: it changes which of the folds get undone)
   double over_relaxation = 1.0;
-  double max_displacement = 0.5;   //!< largest distance of a vertex from its original position, fraction of s
+  double max_displacement = 1.0;   //!< largest distance of a vertex from its original position, fraction of s
   //! The same bound for steps of vertices whose corners are all valid (not untangling), fraction of s
-  double smoothing_displacement = 0.4;
+  double smoothing_displacement = 1.0;
   double keep_jacobian = 0.5;      //!< a quad may lose scaled Jacobian down to this (never below its input value nor the input's minimum)
   double size_weight = 0.05;       //!< weight of the size term (edge length s) against the shape term (right angles), untangling
   double smoothing_size_weight = 0.01;  //!< the same weight for steps of vertices whose corners are all valid
@@ -68,7 +68,7 @@ struct RelaxOptions {
   int newton_iterations = 0;
   //! Passes after the sweeps over the vertices of quads below keep_jacobian, each vertex moved
   //! by a compass search to raise the smallest scaled Jacobian of its quads (same bounds); 0: none
-  int jacobian_polish_passes = 0;
+  int jacobian_polish_passes = 3;
   //! Corners at an interior vertex of k != 4 quads aim at 360 / k degrees (corner_energy.h), not 90
   bool valence_targets = false;
   //! > 0: while smoothing valid corners, the shape term grows like |angle - target| (smoothed by
