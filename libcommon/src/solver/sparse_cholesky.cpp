@@ -26,11 +26,14 @@ class ExposedLdlt
   const Eigen::SparseMatrix<double>& raw_factor() const { return this->m_matrix; }
 };
 
-// A lower triangular factor in compressed columns, as both backends provide it, plus the derived
-// elimination tree used for sparse forward substitution.
+// A lower triangular factor by columns, as both backends provide it, plus the derived elimination
+// tree used for sparse forward substitution. Column c holds count[c] entries: row indices from
+// rows + row_begin[c], values from values + value_begin[c] (the two differ in CHOLMOD's supernodal
+// layout, where a supernode's columns share one row list and store a dense block).
 struct FactorWalk {
   int n = 0;
-  std::vector<int> col_begin, col_end;  // entry range of every column
+  std::vector<long long> row_begin, value_begin;
+  std::vector<int> count;
   const int* rows = nullptr;
   const double* values = nullptr;
   std::vector<double> diag;    // L_cc (1 for a unit factor)
@@ -39,14 +42,23 @@ struct FactorWalk {
   std::vector<int> position;   // position[j] = row of original index j in the permuted factor
   double nnz_l = 0;            // stored entries of L with its diagonal: the cost of one solve
 
+  void resize(int size) {
+    n = size;
+    row_begin.resize(size);
+    value_begin.resize(size);
+    count.resize(size);
+    position.resize(size);
+    diag.assign(size, 1.0);
+    pivot.assign(size, 1.0);
+  }
+
   void derive_tree() {
     parent.assign(n, -1);
     for (int c = 0; c < n; ++c) {
       int best = std::numeric_limits<int>::max();
-      for (int e = col_begin[c]; e < col_end[c]; ++e) {
-        int r = rows[e];
-        if (r > c && r < best) best = r;
-      }
+      const int* r = rows + row_begin[c];
+      for (int e = 0; e < count[c]; ++e)
+        if (r[e] > c && r[e] < best) best = r[e];
       parent[c] = best == std::numeric_limits<int>::max() ? -1 : best;
     }
   }
@@ -62,10 +74,10 @@ struct FactorWalk {
       double xc = work[c] / diag[c];
       work[c] = xc;
       if (xc == 0.0) continue;
-      for (int e = col_begin[c]; e < col_end[c]; ++e) {
-        int r = rows[e];
-        if (r != c) work[r] -= values[e] * xc;
-      }
+      const int* r = rows + row_begin[c];
+      const double* v = values + value_begin[c];
+      for (int e = 0; e < count[c]; ++e)
+        if (r[e] != c) work[r[e]] -= v[e] * xc;
     }
     values_out.resize(path_out.size());
     for (size_t k = 0; k < path_out.size(); ++k) {
@@ -85,12 +97,10 @@ struct SparseCholesky::Impl {
 #ifdef LQ_HAVE_CHOLMOD
   cholmod_common common;
   cholmod_factor* factor = nullptr;
-  cholmod_factor* simplicial = nullptr;  // LL^T simplicial copy for inverse_block, lazily built
   bool common_started = false;
 
   ~Impl() {
     if (common_started) {
-      if (simplicial) cholmod_free_factor(&simplicial, &common);
       if (factor) cholmod_free_factor(&factor, &common);
       cholmod_finish(&common);
     }
@@ -143,7 +153,6 @@ struct SparseCholesky::Impl {
   // Numeric factorization by CHOLMOD, analysing A first when its pattern is new.
   std::optional<double> factorize_cholmod(const Eigen::SparseMatrix<double>& A, bool new_pattern, int& analyses) {
     start_common();
-    if (simplicial) cholmod_free_factor(&simplicial, &common);
     cholmod_sparse sparse = view(A);
     if (new_pattern || !factor) {
       if (factor) cholmod_free_factor(&factor, &common);
@@ -159,34 +168,49 @@ struct SparseCholesky::Impl {
     return cholmod_pivot_ratio();
   }
 
-  // The walk of the simplicial LL^T copy of the factor (made once per factorization).
-  FactorWalk cholmod_walk() {
-    if (!simplicial) {
-      simplicial = cholmod_copy_factor(factor, &common);
-      if (!simplicial || !cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, simplicial, &common))
-        throw SolverError("CHOLMOD: conversion to a simplicial factor failed");
-    }
+  // The walk of CHOLMOD's factor as it is, without a copy: supernodal LL^T (each supernode a dense
+  // column-major block under one row list, its first rows its own columns) or simplicial LL^T /
+  // LDL^T (diagonal entry first in every column; D there for LDL^T).
+  FactorWalk cholmod_walk() const {
     const int size = static_cast<int>(n);
-    const int* p = static_cast<const int*>(simplicial->p);
-    const int* nz = static_cast<const int*>(simplicial->nz);
-    const int* perm = static_cast<const int*>(simplicial->Perm);
+    const int* perm = static_cast<const int*>(factor->Perm);
     FactorWalk walk;
-    walk.n = size;
-    walk.position.resize(size);
-    walk.col_begin.resize(size);
-    walk.col_end.resize(size);
-    walk.rows = static_cast<const int*>(simplicial->i);
-    walk.values = static_cast<const double*>(simplicial->x);
-    walk.diag.assign(size, 1.0);
-    walk.pivot.assign(size, 1.0);
-    for (int c = 0; c < size; ++c) {
-      walk.col_begin[c] = p[c];
-      walk.col_end[c] = p[c] + nz[c];
-      walk.nnz_l += nz[c];
-      for (int e = walk.col_begin[c]; e < walk.col_end[c]; ++e)
-        if (walk.rows[e] == c) walk.diag[c] = walk.values[e];
-      walk.position[perm ? perm[c] : c] = c;
+    walk.resize(size);
+    walk.values = static_cast<const double*>(factor->x);
+    if (factor->is_super) {
+      const int* super = static_cast<const int*>(factor->super);
+      const int* pi = static_cast<const int*>(factor->pi);
+      const int* px = static_cast<const int*>(factor->px);
+      walk.rows = static_cast<const int*>(factor->s);
+      for (size_t s = 0; s < factor->nsuper; ++s) {
+        const int nsrow = pi[s + 1] - pi[s];
+        for (int c = super[s]; c < super[s + 1]; ++c) {
+          const int offset = c - super[s];  // the column's diagonal row within the block
+          walk.row_begin[c] = static_cast<long long>(pi[s]) + offset;
+          walk.value_begin[c] = static_cast<long long>(px[s]) + static_cast<long long>(offset) * nsrow + offset;
+          walk.count[c] = nsrow - offset;
+          walk.diag[c] = walk.values[walk.value_begin[c]];
+          walk.nnz_l += walk.count[c];
+        }
+      }
+    } else {
+      const int* p = static_cast<const int*>(factor->p);
+      const int* nz = static_cast<const int*>(factor->nz);
+      walk.rows = static_cast<const int*>(factor->i);
+      for (int c = 0; c < size; ++c) {
+        walk.row_begin[c] = walk.value_begin[c] = p[c];
+        walk.count[c] = nz[c];
+        walk.nnz_l += nz[c];
+        for (int e = p[c]; e < p[c] + nz[c]; ++e) {
+          if (walk.rows[e] != c) continue;
+          if (factor->is_ll)
+            walk.diag[c] = walk.values[e];
+          else
+            walk.pivot[c] = walk.values[e];
+        }
+      }
     }
+    for (int c = 0; c < size; ++c) walk.position[perm ? perm[c] : c] = c;
     return walk;
   }
 #endif
@@ -229,13 +253,13 @@ struct SparseCholesky::Impl {
     const int size = static_cast<int>(n);
     const Eigen::SparseMatrix<double>& L = ldlt->raw_factor();
     FactorWalk walk;
-    walk.n = size;
-    walk.position.resize(size);
-    walk.col_begin.assign(L.outerIndexPtr(), L.outerIndexPtr() + size);
-    walk.col_end.assign(L.outerIndexPtr() + 1, L.outerIndexPtr() + size + 1);
+    walk.resize(size);
+    for (int c = 0; c < size; ++c) {
+      walk.row_begin[c] = walk.value_begin[c] = L.outerIndexPtr()[c];
+      walk.count[c] = L.outerIndexPtr()[c + 1] - L.outerIndexPtr()[c];
+    }
     walk.rows = L.innerIndexPtr();
     walk.values = L.valuePtr();
-    walk.diag.assign(size, 1.0);
     walk.nnz_l = static_cast<double>(L.nonZeros()) + size;
     const Eigen::VectorXd& D = ldlt->vectorD();
     walk.pivot.assign(D.data(), D.data() + size);
@@ -292,6 +316,14 @@ bool SparseCholesky::factorize(const Eigen::SparseMatrix<double>& A_in) {
   pivot_ratio_ = *ratio;
   m.ok = pivot_ratio_ >= singular_pivot_ratio;
   return m.ok;
+}
+
+bool SparseCholesky::supernodal() const {
+#ifdef LQ_HAVE_CHOLMOD
+  return backend_ == Backend::Cholmod && impl_->ok && impl_->factor && impl_->factor->is_super;
+#else
+  return false;
+#endif
 }
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {

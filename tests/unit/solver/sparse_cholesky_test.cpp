@@ -85,6 +85,33 @@ TEST_P(SparseCholeskyTest, EmptyMatrix) {
   EXPECT_EQ(chol.solve(Eigen::VectorXd()).size(), 0);
 }
 
+// A 2D grid large enough for CHOLMOD to choose its supernodal factor: the inverse block is read
+// from the dense supernode blocks in place. Known answer: columns of A^{-1} by dense-free solves
+// checked against A (A x = e_i to round-off), then the block compared entry by entry.
+TEST(SparseCholeskySupernodal, InverseBlockFromSupernodesMatchesSolves) {
+  SpMat A = grid_laplacian(90, 80, 1.0, 1e-3);
+  lq::SparseCholesky chol(Backend::Cholmod);
+  ASSERT_TRUE(chol.factorize(A));
+  ASSERT_TRUE(chol.supernodal()) << "the test needs a supernodal factor; make the grid larger";
+  const std::vector<int> idx = {0, 7199, 3650, 41, 5000, 3651, 1234, 6789, 89, 7110};
+  const Eigen::MatrixXd S = chol.inverse_block(idx);
+  for (size_t b = 0; b < idx.size(); ++b) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(A.rows());
+    e[idx[b]] = 1.0;
+    const Eigen::VectorXd x = chol.solve(e);
+    ASSERT_LT((A * x - e).lpNorm<Eigen::Infinity>(), 1e-9);
+    for (size_t a = 0; a < idx.size(); ++a)
+      EXPECT_NEAR(S(a, b), x[idx[a]], 1e-9 * std::abs(x[idx[b]])) << "entry (" << idx[a] << ", " << idx[b] << ")";
+  }
+}
+
+// The small grids of the other tests get CHOLMOD's simplicial LDL^T factor: walked in place too.
+TEST(SparseCholeskySupernodal, SmallSystemsStaySimplicial) {
+  lq::SparseCholesky chol(Backend::Cholmod);
+  ASSERT_TRUE(chol.factorize(grid_laplacian(8, 6, 2.0)));
+  EXPECT_FALSE(chol.supernodal());
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, SparseCholeskyTest, ::testing::Values(Backend::Cholmod, Backend::Eigen));
 
 }  // namespace

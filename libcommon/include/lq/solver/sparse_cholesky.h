@@ -53,6 +53,8 @@ class SparseCholesky {
   //! and (A^{-1})_{ij} = w_i . w_j, accumulated row by row of W (dense rank updates for the rows
   //! near the root that every path crosses), or, when the tree is long and thin, by dense solves
   //! of the unit vectors in batches: whichever a cost estimate from the tree says is cheaper.
+  //! Walks the factor as it is stored (no copy), so it needs no memory beyond the k by k block
+  //! and the paths.
   //! \param[in] indices k distinct indices in [0,n). \return k by k, symmetric.
   Eigen::MatrixXd inverse_block(const std::vector<int>& indices);
 
@@ -69,6 +71,10 @@ class SparseCholesky {
   //! \brief Floating-point operations of one numeric factorization with the current analysis
   //! (sum over the factor's columns of their squared entry counts; 0 before any factorization).
   double factorization_flops() const { return factorization_flops_; }
+
+  //! \brief Whether the last factorization is CHOLMOD's supernodal one (inverse_block() walks its
+  //! dense supernode blocks in place; no simplicial copy of the factor is made).
+  bool supernodal() const;
 
   //! \brief Number of symbolic analyses and numeric factorizations done so far.
   int analyses() const { return analyses_; }
