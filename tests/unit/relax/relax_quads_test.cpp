@@ -50,6 +50,13 @@ QuadMesh jittered_grid(int n, double h) {
   return jittered;
 }
 
+// Every vertex of `out` within 1% of h of its place in the regular grid, and every quad square.
+void expect_regular(const QuadMesh& out, const QuadMesh& regular, double h) {
+  for (Eigen::Index v = 0; v < out.vertices.rows(); ++v)
+    EXPECT_LT((out.vertices.row(v) - regular.vertices.row(v)).norm(), 1e-2 * h) << "vertex " << v;
+  EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.999);
+}
+
 TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
   const int n = 8;
   const double h = 0.125;
@@ -68,10 +75,8 @@ TEST(RelaxQuads, JitteredPlanarGridRelaxesToTheRegularGrid) {
   EXPECT_EQ(out.faces, jittered.faces);
   EXPECT_EQ(st.fixed_vertices, 4) << "the square corners; sweeps " << st.sweeps << " converged " << st.converged;
   EXPECT_EQ(st.curve_vertices, 4 * (n - 1));
-  for (Eigen::Index v = 0; v < out.vertices.rows(); ++v)
-    EXPECT_LT((out.vertices.row(v) - regular.vertices.row(v)).norm(), 1e-2 * h) << "vertex " << v;
+  expect_regular(out, regular, h);
   EXPECT_LE(max_displacement(out, jittered), o.max_displacement * h + 1e-12);
-  EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.999);
   EXPECT_LT(element_quality(out, h).angle_deviation_max_deg, 0.5);
 }
 
@@ -95,10 +100,8 @@ TEST(RelaxQuads, GlobalNewtonStepsAloneRelaxTheJitteredGridToTheRegularGrid) {
   EXPECT_EQ(out.faces, jittered.faces);
   EXPECT_GT(st.newton_iterations, 0);
   EXPECT_LT(st.newton_iterations, 40) << "stops once no vertex moves by 1e-3 s";
-  for (Eigen::Index v = 0; v < out.vertices.rows(); ++v)
-    EXPECT_LT((out.vertices.row(v) - regular.vertices.row(v)).norm(), 1e-2 * h) << "vertex " << v;
+  expect_regular(out, regular, h);
   EXPECT_LE(max_displacement(out, jittered), o.smoothing_displacement * h + 1e-12);
-  EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.999);
 }
 
 TEST(RelaxQuads, JacobianPolishAloneReturnsAMovedVertexToTheRegularGrid) {
@@ -148,10 +151,8 @@ TEST(RelaxQuads, ShapeIterationsAloneRelaxTheJitteredGridToTheRegularGrid) {
   EXPECT_EQ(out.faces, jittered.faces);
   EXPECT_EQ(st.sweeps, 0);
   EXPECT_GT(st.shape_iterations, 10);
-  for (Eigen::Index v = 0; v < out.vertices.rows(); ++v)
-    EXPECT_LT((out.vertices.row(v) - regular.vertices.row(v)).norm(), 1e-2 * h) << "vertex " << v;
+  expect_regular(out, regular, h);
   EXPECT_LE(max_displacement(out, jittered), o.max_displacement * h + 1e-12);
-  EXPECT_GT(element_quality(out, h).scaled_jacobian_min, 0.999);
 }
 
 TEST(RelaxQuads, SizingFieldMovesTheGridTowardsTheSmallerSizesSide) {
