@@ -63,6 +63,13 @@ class Relaxer {
   bool has_folded_corner(int v) const;
   int count_folded_corners() const;
   CornerEnergyParameters corner_parameters(double eps) const;
+  // The targets of the corner at slot j of quad q (its vertex's edge length and angle) in p.
+  void aim_at_corner(int q, int j, CornerEnergyParameters& p) const {
+    const int corner = quads_.faces[size_t(q)][size_t(j & 3)];
+    const double l = target_length_[size_t(corner)];
+    p.inverse_length2 = 1.0 / (l * l);
+    p.target_cos = target_cos_[size_t(corner)];
+  }
   double local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen::Vector3d* grad) const;
   double local_hessian(int v, double eps, Eigen::Vector3d& grad, Eigen::Matrix3d& hess) const;
   bool acceptable(int v, const Eigen::Vector3d& y, double bound);
@@ -257,10 +264,7 @@ double Relaxer::local_energy(int v, const Eigen::Vector3d& x, double eps, Eigen:
       const Eigen::Vector3d a = corner_point(in.quad, j, v, x), b = corner_point(in.quad, j + 1, v, x),
                             c = corner_point(in.quad, j + 3, v, x);
       Eigen::Vector3d g1, g2;
-      const int corner = quads_.faces[size_t(in.quad)][size_t(j & 3)];
-      const double l = target_length_[size_t(corner)];
-      p.inverse_length2 = 1.0 / (l * l);
-      p.target_cos = target_cos_[size_t(corner)];
+      aim_at_corner(in.quad, j, p);
       const double f = corner_energy(b - a, c - a, n, p, grad ? &g1 : nullptr, grad ? &g2 : nullptr);
       if (!std::isfinite(f)) return f;
       e += f;
@@ -289,10 +293,7 @@ double Relaxer::local_hessian(int v, double eps, Eigen::Vector3d& grad, Eigen::M
       const int j = in.slot + 4 + d;
       const Eigen::Vector3d a = corner_point(in.quad, j, v, x), b = corner_point(in.quad, j + 1, v, x),
                             c = corner_point(in.quad, j + 3, v, x);
-      const int corner = quads_.faces[size_t(in.quad)][size_t(j & 3)];
-      const double l = target_length_[size_t(corner)];
-      p.inverse_length2 = 1.0 / (l * l);
-      p.target_cos = target_cos_[size_t(corner)];
+      aim_at_corner(in.quad, j, p);
       const double f = corner_energy_hessian(b - a, c - a, n, p, g, H);
       if (!std::isfinite(f)) return f;
       e += f;
